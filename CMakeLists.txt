@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.18)
+project(seepSph VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic)
+# OpenFOAM's habit: C++ sources are .C and headers .H
+set_source_files_properties(${CMAKE_SOURCE_DIR}/*.C PROPERTIES LANGUAGE CXX)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+find_package(VTK 9 REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(GSL REQUIRED)
+find_package(OpenMP REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_subdirectory(src)
+add_subdirectory(applications)
+
+include(CTest)
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+endif()

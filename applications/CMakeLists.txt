@@ -1,0 +1,2 @@
+add_subdirectory(solvers/seepSphFoam)
+add_subdirectory(utilities/blockParticles)

@@ -1,0 +1,2 @@
+add_executable(seepSphFoam seepSphFoam.C SolverCase.C RunLog.C)
+target_link_libraries(seepSphFoam PRIVATE seepCase seepPostProcessing ${VTK_LIBRARIES})

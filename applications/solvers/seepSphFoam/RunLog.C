@@ -1,0 +1,85 @@
+#include "RunLog.H"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <unistd.h>
+
+namespace seep {
+
+namespace {
+
+struct Counts
+{
+    long fluid = 0, inlet = 0, outlet = 0;
+};
+
+Counts count(const System<2>& sys)
+{
+    Counts c;
+    for (Kind k : sys.fluid.kind)
+    {
+        if (k == Kind::fluid) ++c.fluid;
+        else if (k == Kind::inlet) ++c.inlet;
+        else ++c.outlet;
+    }
+    return c;
+}
+
+} // namespace
+
+RunLog::RunLog(double startTime, double endTime)
+    : start_(startTime), end_(endTime), wall0_(std::chrono::steady_clock::now()), lastProgress_(wall0_),
+      cpu0_(std::clock()), terminal_(isatty(STDERR_FILENO) != 0)
+{}
+
+double RunLog::executionTime() const { return double(std::clock() - cpu0_) / CLOCKS_PER_SEC; }
+
+double RunLog::clockTime() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+}
+
+void RunLog::step(double time, long step, double dt, const char* limit, const System<2>& sys)
+{
+    const Counts c = count(sys);
+    const auto& k = sys.counters;
+    std::cout << "Time = " << std::setprecision(8) << time << "  (step " << step << ")\n"
+              << "deltaT = " << std::setprecision(6) << dt << "  limited by " << limit << '\n'
+              << "Particles: fluid " << c.fluid << "  inlet " << c.inlet << "  outlet " << c.outlet << "  wall "
+              << sys.wall.size() << "  soil " << sys.soil.size() << "\n"
+              << "Removed: at outlet " << k.removedAtOutlet << "  back through inlet " << k.removedAtInlet
+              << "  left the domain " << k.lost << '\n'
+              << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
+              << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"
+              << std::defaultfloat;
+    std::cout.flush();
+}
+
+void RunLog::progress(double time)
+{
+    if (!terminal_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - lastProgress_).count() < 0.5) return;
+    lastProgress_ = now;
+    const double done = (time - start_) / (end_ - start_);
+    const double elapsed = clockTime();
+    const double left = done > 0.0 ? elapsed * (1.0 - done) / done : 0.0;
+    std::fprintf(stderr, "\r  t = %.4g / %.4g s  %5.1f %%  elapsed %.0f s  left ~%.0f s   ", time, end_,
+                 100.0 * done, elapsed, left);
+    std::fflush(stderr);
+}
+
+void RunLog::summary(double time, long steps, const System<2>& sys)
+{
+    if (terminal_) std::fprintf(stderr, "\n");
+    const auto& k = sys.counters;
+    std::cout << "End of run at Time = " << time << " after " << steps << " steps\n"
+              << "Volume (per unit width) in through inlets " << k.volumeIn << " m2, out through outlets "
+              << k.volumeOut << " m2\n"
+              << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
+              << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\nEnd\n"
+              << std::defaultfloat;
+}
+
+} // namespace seep

@@ -1,0 +1,54 @@
+// Everything seepSphFoam reads before its time loop, and how it writes a time.
+// The constructor reads and checks every dictionary and the start time directory; it writes
+// nothing, so that a bad input leaves the case as it was.
+#pragma once
+
+#include "CaseSettings.H"
+#include "FunctionObject.H"
+#include "ParticleBlocks.H"
+#include "ParticleTable.H"
+#include "RateEvaluator.H"
+#include "RunControls.H"
+#include "VtkWriter.H"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seep {
+
+class SolverCase
+{
+public:
+    explicit SolverCase(const std::filesystem::path& caseDir);
+
+    const std::filesystem::path caseDir;
+    RunControls controls;
+    CaseSettings settings;
+    ParticleBlocks blocks;
+    System<2> sys;
+    std::unique_ptr<RateEvaluator<2>> rates;
+    std::vector<std::unique_ptr<FunctionObject<2>>> functions;
+
+    double time = 0.0;     // current simulated time
+    long step = 0;         // steps since the run's first start
+    double lastDeltaT = 0.0;
+    std::string startName; // the time directory the run started from
+
+    // Output: the time directory, the VTK frame and the purge of old directories.
+    void writeTime();
+    // The VTK frame alone (the start of a run: its time directory exists already).
+    void writeVtk();
+    // Function objects that are due at the current time (rebuilds the fluid cell list first).
+    void executeFunctions(bool force = false);
+    // Next time at which fields are written (a multiple of writeInterval after startTime).
+    double nextWriteTime() const;
+
+private:
+    std::optional<VtkSeries> vtk_;
+    std::vector<std::string> written_; // time directories written by this run (for purgeWrite)
+};
+
+} // namespace seep

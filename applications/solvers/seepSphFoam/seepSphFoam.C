@@ -1,0 +1,96 @@
+// seepSphFoam: transient free-surface seepage through fixed saturated soil with weakly
+// compressible SPH (mixture theory; paper in shared/seed, model notes in shared/notes/model.md).
+//
+// Each step: rates at the current state -> adaptive time step -> symplectic predictor ->
+// rates at the half step -> corrector -> exchange with the inlet/outlet buffers.
+#include "Arguments.H"
+#include "RunLog.H"
+#include "SolverCase.H"
+#include "SymplecticIntegrator.H"
+
+#include <iostream>
+
+using namespace seep;
+
+namespace {
+
+int run(const Arguments& args)
+{
+    SolverCase c(args.caseDir);
+    System<2>& sys = c.sys;
+    const auto& controls = c.controls;
+    const bool laminar = c.settings.schemes.laminarViscosity;
+
+    std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
+              << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
+              << " m, c0 = " << sys.constants.eos.c0 << " m/s\n\n";
+    RunLog log(c.time, controls.endTime);
+    if (c.step == 0)
+    {
+        c.writeVtk();
+        c.executeFunctions(true);
+    }
+
+    const double tiny = 1e-12 * std::max(1.0, controls.endTime);
+    while (c.time < controls.endTime - tiny)
+    {
+        c.rates->evaluate(sys);
+        TimeStepChoice choice = selectTimeStep(sys, controls.timeStep, laminar);
+        const double nextWrite = c.nextWriteTime();
+        bool writeNow = false;
+        if (c.time + choice.dt >= nextWrite - tiny)
+        {
+            choice.dt = nextWrite - c.time;
+            writeNow = true;
+        }
+        else if (c.time + 1.5 * choice.dt > nextWrite)
+            choice.dt = 0.5 * (nextWrite - c.time); // two even steps instead of a sliver
+
+        SymplecticIntegrator<2>::predict(sys, choice.dt);
+        c.rates->evaluate(sys);
+        SymplecticIntegrator<2>::correct(sys, choice.dt);
+        exchangeWithBuffers(sys);
+
+        c.time = writeNow ? nextWrite : c.time + choice.dt;
+        c.lastDeltaT = choice.dt;
+        ++c.step;
+
+        c.executeFunctions();
+        if (writeNow) c.writeTime();
+        if (c.step % controls.logInterval == 0 || writeNow)
+            log.step(c.time, c.step, choice.dt, choice.limit, sys);
+        log.progress(c.time);
+    }
+    log.summary(c.time, c.step, sys);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        const auto args = parseArguments(argc, argv, "seepSphFoam",
+                                         "Transient free-surface seepage through fixed saturated soil with SPH.\n"
+                                         "Reads system/, constant/ and the start time directory of the case.");
+        if (!args) return 0;
+        printBanner("seepSphFoam", *args);
+        return run(*args);
+    }
+    catch (const InputError& e)
+    {
+        std::cerr << "\n--> seepSph FATAL ERROR in input:\n    " << e.what() << "\n\n";
+        return 1;
+    }
+    catch (const DivergenceError& e)
+    {
+        std::cerr << "\n--> seepSph FATAL ERROR: the solution diverged:\n    " << e.what() << "\n\n";
+        return 2;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "\n--> seepSph FATAL ERROR:\n    " << e.what() << "\n\n";
+        return 1;
+    }
+}

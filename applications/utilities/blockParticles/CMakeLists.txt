@@ -1,0 +1,2 @@
+add_executable(blockParticles blockParticles.C)
+target_link_libraries(blockParticles PRIVATE seepCase)

@@ -1,0 +1,159 @@
+#include "CaseSettings.H"
+
+#include <cmath>
+
+namespace seep {
+
+const SoilZone* CaseSettings::zone(const std::string& name) const
+{
+    for (const SoilZone& z : zones)
+        if (z.name == name) return &z;
+    return nullptr;
+}
+
+PhysicalConstants readTransportProperties(const Dictionary& d)
+{
+    d.checkKeywords({"rho0", "mu", "c0", "B", "gamma"});
+    PhysicalConstants c;
+    c.eos.rho0 = d.getOrDefault<double>("rho0", 1000.0);
+    if (!(c.eos.rho0 > 0.0)) d.fail("rho0", "rho0 must be positive");
+    c.mu = d.getOrDefault<double>("mu", 1.0e-3);
+    if (c.mu < 0.0) d.fail("mu", "mu must not be negative");
+    c.eos.gamma = d.getOrDefault<double>("gamma", 7.0);
+    if (!(c.eos.gamma >= 1.0)) d.fail("gamma", "gamma must be at least 1");
+    if (d.found("c0") == d.found("B"))
+        d.fail(d.found("c0") ? "B" : "c0", "give exactly one of c0 (speed of sound, m/s) or B (Pa)");
+    if (d.found("c0"))
+        c.eos.c0 = d.get<double>("c0");
+    else
+    {
+        const double B = d.get<double>("B");
+        if (!(B > 0.0)) d.fail("B", "B must be positive");
+        c.eos.c0 = std::sqrt(B * c.eos.gamma / c.eos.rho0);
+    }
+    if (!(c.eos.c0 > 0.0)) d.fail("c0", "c0 must be positive");
+    return c;
+}
+
+Eigen::Vector3d readGravity(const Dictionary& d)
+{
+    d.checkKeywords({"dimensions", "value"});
+    const auto v = d.getNumbers("value", 3);
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+SchemeSettings readSchemes(const Dictionary& d)
+{
+    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration"});
+    SchemeSettings s;
+    const std::string k =
+        d.getWordOrDefault("kernel", {"WendlandC6", "WendlandC2", "cubicSpline"}, "WendlandC6");
+    s.kernel = k == "WendlandC6"   ? KernelType::wendlandC6
+               : k == "WendlandC2" ? KernelType::wendlandC2
+                                   : KernelType::cubicSpline;
+    s.hOverDp = d.getOrDefault<double>("hByDp", 1.5);
+    if (!(s.hOverDp >= 0.9 && s.hOverDp <= 4.0))
+        d.fail("hByDp", "hByDp must lie between 0.9 and 4 (the kernel support is 2 h)");
+    if (d.found("densityDiffusion"))
+    {
+        const Dictionary& dd = d.subDict("densityDiffusion");
+        dd.checkKeywords({"type", "delta"});
+        const std::string t = dd.getWord("type", {"none", "MolteniColagrossi", "Fourtakas"});
+        s.diffusion = t == "none"                ? DiffusionType::none
+                      : t == "MolteniColagrossi" ? DiffusionType::molteniColagrossi
+                                                 : DiffusionType::fourtakas;
+        s.delta = dd.getOrDefault<double>("delta", 0.1);
+        if (!(s.delta >= 0.0 && s.delta <= 1.0)) dd.fail("delta", "delta must lie between 0 and 1");
+    }
+    if (d.found("viscosity"))
+    {
+        const Dictionary& v = d.subDict("viscosity");
+        v.checkKeywords({"laminar", "artificial"});
+        s.laminarViscosity = v.getOrDefault<bool>("laminar", true);
+        s.artificialAlpha = v.getOrDefault<double>("artificial", 0.0);
+        if (s.artificialAlpha < 0.0) v.fail("artificial", "the artificial viscosity alpha must not be negative");
+    }
+    d.getWordOrDefault("timeIntegration", {"symplectic"}, "symplectic");
+    return s;
+}
+
+std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalConstants& c, double g)
+{
+    d.checkKeywords({"zones"});
+    std::vector<SoilZone> zones;
+    if (!d.found("zones")) return zones;
+    const Dictionary& all = d.subDict("zones");
+    for (const Entry& e : all.entries())
+    {
+        if (!e.isDict()) all.fail(e.keyword, "each soil zone is a sub-dictionary: " + e.keyword + " { ... }");
+        const Dictionary& z = *e.dict;
+        z.checkKeywords({"dragLaw", "D50", "k", "K", "porosity", "rhoPartial", "rhoIntrinsic"});
+        SoilZone s;
+        s.name = e.keyword;
+        s.law = z.getWord("dragLaw", {"Darcy", "Ergun"}) == "Darcy" ? DragLawType::darcy : DragLawType::ergun;
+
+        // porosity, given directly or from the soil's partial and intrinsic densities
+        const bool densities = z.found("rhoPartial") || z.found("rhoIntrinsic");
+        if (z.found("porosity") == densities)
+            z.fail("porosity", "give either porosity or both rhoPartial and rhoIntrinsic");
+        double rhoIntrinsic = 2650.0;
+        if (densities)
+        {
+            s.partialDensity = z.get<double>("rhoPartial");
+            rhoIntrinsic = z.get<double>("rhoIntrinsic");
+            if (!(rhoIntrinsic > 0.0)) z.fail("rhoIntrinsic", "rhoIntrinsic must be positive");
+            s.porosity = 1.0 - s.partialDensity / rhoIntrinsic;
+            if (!(s.partialDensity > 0.0)) z.fail("rhoPartial", "rhoPartial must be positive");
+        }
+        else
+        {
+            s.porosity = z.get<double>("porosity");
+            s.partialDensity = (1.0 - s.porosity) * rhoIntrinsic;
+        }
+        if (!(s.porosity > 0.0 && s.porosity < 1.0))
+            z.fail(densities ? "rhoPartial" : "porosity", "the porosity must lie strictly between 0 and 1");
+
+        // permeability: exactly one of D50 (Kozeny-Carman, eq. 8), k, or hydraulic conductivity K
+        const int given = int(z.found("D50")) + int(z.found("k")) + int(z.found("K"));
+        if (given != 1)
+            z.fail(z.found("D50") ? "D50" : z.found("k") ? "k" : "K",
+                   "give exactly one of D50 (m), k (intrinsic permeability, m2) or K (hydraulic conductivity, m/s)");
+        if (z.found("D50"))
+        {
+            const double d50 = z.get<double>("D50");
+            if (!(d50 > 0.0)) z.fail("D50", "D50 must be positive");
+            s.permeability = kozenyCarman(s.porosity, d50);
+        }
+        else if (z.found("k"))
+        {
+            s.permeability = z.get<double>("k");
+            if (!(s.permeability > 0.0)) z.fail("k", "k must be positive");
+        }
+        else
+        {
+            const double K = z.get<double>("K");
+            if (!(K > 0.0)) z.fail("K", "K must be positive");
+            if (!(c.mu > 0.0)) z.fail("K", "K needs a positive viscosity mu in transportProperties");
+            s.permeability = K * c.mu / (c.eos.rho0 * g); // K = k rho g / mu
+        }
+        if (!(c.mu > 0.0)) z.fail("dragLaw", "the drag law needs a positive viscosity mu in transportProperties");
+        s.drag.linear = c.mu / s.permeability;
+        s.drag.quadratic = s.law == DragLawType::ergun ? ergunBeta(s.permeability, s.porosity) : 0.0;
+        zones.push_back(s);
+    }
+    return zones;
+}
+
+CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
+{
+    CaseSettings s;
+    s.constants = readTransportProperties(Dictionary::readFile(caseDir / "constant/transportProperties"));
+    s.g = readGravity(Dictionary::readFile(caseDir / "constant/g"));
+    s.schemes = readSchemes(Dictionary::readFile(caseDir / "system/sphSchemes"));
+    const auto porous = caseDir / "constant/porousProperties";
+    if (std::filesystem::exists(porous))
+        s.zones = readPorousProperties(Dictionary::readFile(porous), s.constants, s.g.norm());
+    return s;
+}
+
+} // namespace seep

@@ -1,0 +1,48 @@
+// The physical and numerical settings of a case, read from constant/ and system/:
+//   constant/transportProperties  rho0, mu, c0 (or B), gamma
+//   constant/g                    gravity vector
+//   constant/porousProperties     soil zones and their drag law
+//   system/sphSchemes             kernel, h/dp, density diffusion, viscosity, time integration
+#pragma once
+
+#include "Dictionary.H"
+#include "DragLaw.H"
+#include "SchemeSettings.H"
+#include "System.H"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace seep {
+
+struct SoilZone
+{
+    std::string name;
+    DragLawType law = DragLawType::ergun;
+    double porosity = 0.5;        // n = 1 - soil volume fraction
+    double partialDensity = 0.0;  // soil mass per mixture volume [kg/m^3] (for the particle mass)
+    double permeability = 0.0;    // k [m^2], from D50 by eq. (8), or given as k or K
+    DragCoefficients drag;        // mu/k and beta (zero for Darcy)
+};
+
+struct CaseSettings
+{
+    PhysicalConstants constants;
+    Eigen::Vector3d g = Eigen::Vector3d(0.0, -9.81, 0.0);
+    SchemeSettings schemes;
+    std::vector<SoilZone> zones; // in file order; empty when there is no porousProperties
+    const SoilZone* zone(const std::string& name) const;
+};
+
+// Reads the four files of `caseDir` (porousProperties is optional). Throws InputError.
+CaseSettings readCaseSettings(const std::filesystem::path& caseDir);
+
+// The same from dictionaries already read (used by tests).
+PhysicalConstants readTransportProperties(const Dictionary& d);
+Eigen::Vector3d readGravity(const Dictionary& d);
+SchemeSettings readSchemes(const Dictionary& d);
+std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalConstants& c, double g);
+
+} // namespace seep

@@ -1,0 +1,221 @@
+#include "ParticleBlocks.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seep {
+
+namespace {
+
+const std::set<std::string> blockTypes{"fluid", "soil", "wall", "inlet", "outlet"};
+
+// `key (x0 y0) (x1 y1);` (also accepted inside one more pair of parentheses)
+std::vector<std::vector<double>> readCorners(const Dictionary& b, const std::string& key)
+{
+    const std::string usage = key + " takes two corners: " + key + " (xmin ymin) (xmax ymax);";
+    std::vector<Token> tokens = b.entry(key).tokens;
+    if (tokens.size() > 2 && tokens.front().text == "(" && tokens[1].text == "(")
+        tokens = std::vector<Token>(tokens.begin() + 1, tokens.end() - 1);
+    std::vector<std::vector<double>> corners;
+    std::size_t i = 0;
+    while (i < tokens.size())
+    {
+        if (tokens[i].text != "(" || i + 3 >= tokens.size() || tokens[i + 3].text != ")" ||
+            tokens[i + 1].type != Token::Type::number || tokens[i + 2].type != Token::Type::number)
+            b.fail(key, usage);
+        corners.push_back({std::stod(tokens[i + 1].text), std::stod(tokens[i + 2].text)});
+        i += 4;
+    }
+    if (corners.size() != 2) b.fail(key, usage);
+    return corners;
+}
+
+Box2 readBox(const Dictionary& b)
+{
+    const auto v = readCorners(b, "box");
+    Box2 box{{v[0][0], v[0][1]}, {v[1][0], v[1][1]}};
+    if (!(box.upper[0] >= box.lower[0] && box.upper[1] >= box.lower[1]))
+        b.fail("box", "the second corner of box must lie above and right of the first");
+    return box;
+}
+
+// Lattice points (i + 1/2) dp inside [lo, hi) along one axis, measured from lo.
+std::vector<double> lattice(double lo, double hi, double dp)
+{
+    std::vector<double> x;
+    const long n = std::lround((hi - lo) / dp);
+    for (long i = 0; i < n; ++i) x.push_back(lo + (double(i) + 0.5) * dp);
+    return x;
+}
+
+void requireMultiple(const Dictionary& b, const char* key, double length, double dp)
+{
+    const double n = length / dp;
+    if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n))
+        b.fail(key, "the block's size (" + std::to_string(length) + ") is not a whole number of dp (" +
+                        std::to_string(dp) + ")");
+}
+
+OpenBoundary readOpenBoundary(const std::string& name, const Dictionary& b, double dp, int defaultLayers)
+{
+    b.checkKeywords({"type", "plane", "direction", "level", "layers", "base"});
+    OpenBoundary o;
+    o.name = name;
+    o.kind = b.get<std::string>("type") == "inlet" ? Kind::inlet : Kind::outlet;
+    o.plane = b.get<double>("plane");
+    o.direction = b.getOrDefault<double>("direction", 1.0);
+    if (o.direction != 1.0 && o.direction != -1.0) b.fail("direction", "direction is +1 or -1 (along x)");
+    o.level = b.get<double>("level");
+    o.base = b.getOrDefault<double>("base", 0.0);
+    if (!(o.level > o.base)) b.fail("level", "level must lie above base");
+    o.layers = b.getOrDefault<int>("layers", defaultLayers);
+    if (o.layers < defaultLayers)
+        b.fail("layers", "an open boundary needs at least " + std::to_string(defaultLayers) +
+                             " layers to fill the kernel support (2 h)");
+    o.dp = dp;
+    return o;
+}
+
+int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.hOverDp - 1e-9)); }
+
+} // namespace
+
+ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings)
+{
+    d.checkKeywords({"dp", "blocks", "domain"});
+    ParticleBlocks pb;
+    pb.dp = d.get<double>("dp");
+    if (!(pb.dp > 0.0)) d.fail("dp", "dp must be positive");
+    for (const auto& [name, b] : d.getDictList("blocks"))
+    {
+        const std::string type = b.getWord("type", blockTypes);
+        if (type == "inlet" || type == "outlet")
+            pb.boundaries.push_back(readOpenBoundary(name, b, pb.dp, supportLayers(settings)));
+    }
+    if (d.found("domain"))
+    {
+        const auto v = readCorners(d, "domain");
+        pb.hasDomain = true;
+        pb.domain = Box2{{v[0][0], v[0][1]}, {v[1][0], v[1][1]}};
+    }
+    return pb;
+}
+
+ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings)
+{
+    const ParticleBlocks pb = readParticleBlocks(d, settings);
+    const double dp = pb.dp;
+    const auto& eos = settings.constants.eos;
+    const double g = settings.g.norm();
+    const double fluidMass = eos.rho0 * dp * dp;
+    ParticleTable t;
+    for (const auto& z : settings.zones) t.zoneNames.push_back(z.name);
+    long id = 0;
+
+    auto hydrostatic = [&](double level, double y, double& p, double& rho) {
+        p = eos.rho0 * g * std::max(0.0, level - y);
+        rho = eos.density(p);
+    };
+
+    for (const auto& [name, b] : d.getDictList("blocks"))
+    {
+        const std::string type = b.getWord("type", blockTypes);
+        if (type == "fluid")
+        {
+            b.checkKeywords({"type", "box", "level", "U"});
+            const Box2 box = readBox(b);
+            requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
+            requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+            const double level = b.getOrDefault<double>("level", box.upper[1]);
+            std::vector<double> u0{0.0, 0.0};
+            if (b.found("U")) u0 = b.getNumbers("U", 2);
+            for (double y : lattice(box.lower[1], box.upper[1], dp))
+                for (double x : lattice(box.lower[0], box.upper[0], dp))
+                {
+                    double p, rho;
+                    hydrostatic(level, y, p, rho);
+                    t.add({x, y, 0.0}, {u0[0], u0[1], 0.0}, p, rho, fluidMass, 1.0, long(Kind::fluid), id++, -1);
+                }
+        }
+        else if (type == "soil")
+        {
+            b.checkKeywords({"type", "box", "zone"});
+            const Box2 box = readBox(b);
+            requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
+            requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+            const std::string zoneName = b.get<std::string>("zone");
+            const SoilZone* zone = settings.zone(zoneName);
+            if (!zone)
+            {
+                std::set<std::string> names;
+                for (const auto& z : settings.zones) names.insert(z.name);
+                const std::string near = nearestWord(zoneName, names);
+                b.fail("zone", "soil zone '" + zoneName + "' is not defined in constant/porousProperties" +
+                                   (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+            }
+            const long zi = long(zone - settings.zones.data());
+            for (double y : lattice(box.lower[1], box.upper[1], dp))
+                for (double x : lattice(box.lower[0], box.upper[0], dp))
+                    t.add({x, y, 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity,
+                          zone->partialDensity * dp * dp, zone->porosity, long(Kind::soil), id++, zi);
+        }
+        else if (type == "wall")
+        {
+            b.checkKeywords({"type", "box", "sides", "layers"});
+            Box2 box = readBox(b);
+            const int layers = b.getOrDefault<int>("layers", supportLayers(settings));
+            if (layers < 1) b.fail("layers", "layers must be at least 1");
+            auto addWall = [&](const Box2& w) {
+                for (double y : lattice(w.lower[1], w.upper[1], dp))
+                    for (double x : lattice(w.lower[0], w.upper[0], dp))
+                        t.add({x, y, 0.0}, {0.0, 0.0, 0.0}, 0.0, eos.rho0, fluidMass, 0.0, long(Kind::wall), id++, -1);
+            };
+            if (!b.found("sides"))
+            {
+                requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
+                requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+                addWall(box);
+                continue;
+            }
+            std::set<std::string> sides;
+            for (const Token& tok : b.entry("sides").tokens)
+            {
+                if (tok.type == Token::Type::punctuation) continue;
+                const std::set<std::string> valid{"bottom", "top", "left", "right"};
+                if (!valid.count(tok.text))
+                {
+                    const std::string near = nearestWord(tok.text, valid);
+                    throw InputError(tok.where.file, tok.where.line,
+                                     "keyword 'sides': unknown side '" + tok.text +
+                                         "' (bottom, top, left, right)" +
+                                         (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+                }
+                sides.insert(tok.text);
+            }
+            const double t0 = layers * dp;
+            const double x0 = box.lower[0] - (sides.count("left") ? t0 : 0.0);
+            const double x1 = box.upper[0] + (sides.count("right") ? t0 : 0.0);
+            if (sides.count("bottom")) addWall(Box2{{x0, box.lower[1] - t0}, {x1, box.lower[1]}});
+            if (sides.count("top")) addWall(Box2{{x0, box.upper[1]}, {x1, box.upper[1] + t0}});
+            if (sides.count("left")) addWall(Box2{{box.lower[0] - t0, box.lower[1]}, {box.lower[0], box.upper[1]}});
+            if (sides.count("right")) addWall(Box2{{box.upper[0], box.lower[1]}, {box.upper[0] + t0, box.upper[1]}});
+        }
+        else // inlet or outlet buffer
+        {
+            const OpenBoundary o = readOpenBoundary(name, b, dp, supportLayers(settings));
+            const Kind kind = o.kind;
+            for (double y : lattice(o.base, o.level, dp))
+                for (int k = 0; k < o.layers; ++k)
+                {
+                    const double s = (double(k) + 0.5) * dp;
+                    const double x = o.plane + (kind == Kind::inlet ? -s : s) * o.direction;
+                    double p, rho;
+                    hydrostatic(o.level, y, p, rho);
+                    t.add({x, y, 0.0}, {0.0, 0.0, 0.0}, p, rho, fluidMass, 1.0, long(kind), id++, -1);
+                }
+        }
+    }
+    return t;
+}
+
+} // namespace seep

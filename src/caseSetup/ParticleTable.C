@@ -1,0 +1,105 @@
+#include "ParticleTable.H"
+
+#include "Dictionary.H"
+
+#include <iomanip>
+#include <sstream>
+
+namespace seep {
+
+namespace fs = std::filesystem;
+
+void writeParticleTable(const fs::path& dir, const std::string& timeName, const ParticleTable& t, int precision)
+{
+    fs::create_directories(dir);
+    writeVectorField(dir / "positions", timeName, t.positions, precision);
+    writeVectorField(dir / "U", timeName, t.U, precision);
+    writeScalarField(dir / "p", timeName, t.p, precision);
+    writeScalarField(dir / "rho", timeName, t.rho, precision);
+    writeScalarField(dir / "mass", timeName, t.mass, precision);
+    writeScalarField(dir / "porosity", timeName, t.porosity, precision);
+    writeLabelField(dir / "type", timeName, t.type);
+    writeLabelField(dir / "id", timeName, t.id);
+    writeLabelField(dir / "zone", timeName, t.zone);
+    std::ostringstream z;
+    z << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+      << "    location    \"" << timeName << "\";\n    object      soilZones;\n}\n"
+      << "// names of the soil zones that the `zone` field indexes (from constant/porousProperties)\n"
+      << "zones (";
+    for (const auto& n : t.zoneNames) z << ' ' << n;
+    z << " );\n";
+    writeFileAtomically(dir / "soilZones", z.str());
+}
+
+ParticleTable readParticleTable(const fs::path& dir)
+{
+    ParticleTable t;
+    t.positions = readVectorField(dir / "positions");
+    t.U = readVectorField(dir / "U");
+    t.p = readScalarField(dir / "p");
+    t.rho = readScalarField(dir / "rho");
+    t.mass = readScalarField(dir / "mass");
+    t.porosity = readScalarField(dir / "porosity");
+    t.type = readLabelField(dir / "type");
+    t.id = readLabelField(dir / "id");
+    t.zone = readLabelField(dir / "zone");
+    const std::size_t n = t.positions.size();
+    const std::pair<const char*, std::size_t> sizes[] = {
+        {"U", t.U.size()}, {"p", t.p.size()}, {"rho", t.rho.size()}, {"mass", t.mass.size()},
+        {"porosity", t.porosity.size()}, {"type", t.type.size()}, {"id", t.id.size()}, {"zone", t.zone.size()}};
+    for (const auto& [name, size] : sizes)
+        if (size != n)
+            throw InputError((dir / name).string(), 0,
+                             "holds " + std::to_string(size) + " values but positions holds " + std::to_string(n));
+    const Dictionary zones = Dictionary::readFile(dir / "soilZones");
+    for (const Token& tok : zones.entry("zones").tokens)
+        if (tok.type == Token::Type::word) t.zoneNames.push_back(tok.text);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (t.type[i] < 0 || t.type[i] > 4)
+            throw InputError((dir / "type").string(), 0, "particle " + std::to_string(i) + " has unknown type " +
+                                                             std::to_string(t.type[i]) + " (0..4)");
+        if (t.type[i] == 2 && (t.zone[i] < 0 || t.zone[i] >= long(t.zoneNames.size())))
+            throw InputError((dir / "zone").string(), 0, "soil particle " + std::to_string(i) +
+                                                             " names zone " + std::to_string(t.zone[i]) +
+                                                             ", not one of soilZones");
+    }
+    return t;
+}
+
+void writeSolverState(const fs::path& dir, const std::string& timeName, const SolverState& s)
+{
+    fs::create_directories(dir);
+    std::ostringstream o;
+    o << std::setprecision(17);
+    o << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+      << "    location    \"" << timeName << "/uniform\";\n    object      solverState;\n}\n"
+      << "step            " << s.step << ";\n"
+      << "deltaT          " << s.deltaT << ";\n"
+      << "nextId          " << s.nextId << ";\n"
+      << "volumeIn        " << s.volumeIn << ";\n"
+      << "volumeOut       " << s.volumeOut << ";\n"
+      << "removedAtInlet  " << s.removedAtInlet << ";\n"
+      << "removedAtOutlet " << s.removedAtOutlet << ";\n"
+      << "lost            " << s.lost << ";\n";
+    writeFileAtomically(dir / "solverState", o.str());
+}
+
+SolverState readSolverState(const fs::path& dir)
+{
+    SolverState s;
+    const fs::path file = dir / "solverState";
+    if (!fs::exists(file)) return s;
+    const Dictionary d = Dictionary::readFile(file);
+    s.step = d.get<long>("step");
+    s.deltaT = d.get<double>("deltaT");
+    s.nextId = d.get<long>("nextId");
+    s.volumeIn = d.get<double>("volumeIn");
+    s.volumeOut = d.get<double>("volumeOut");
+    s.removedAtInlet = d.get<long>("removedAtInlet");
+    s.removedAtOutlet = d.get<long>("removedAtOutlet");
+    s.lost = d.get<long>("lost");
+    return s;
+}
+
+} // namespace seep

@@ -1,0 +1,54 @@
+// All particles of a case as they are stored in a time directory: one row per particle, every
+// kind together (fluid, wall, soil, inlet, outlet), fields as OpenFOAM-style files.
+#pragma once
+
+#include "FieldFile.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace seep {
+
+struct ParticleTable
+{
+    std::vector<Vector3> positions, U;
+    std::vector<double> p, rho, mass, porosity;
+    std::vector<long> type, id, zone; // zone: index into zoneNames for soil, -1 otherwise
+    std::vector<std::string> zoneNames;
+
+    std::size_t size() const { return positions.size(); }
+    void add(const Vector3& x, const Vector3& u, double pi, double rhoi, double mi, double phi,
+             long t, long idi, long z)
+    {
+        positions.push_back(x);
+        U.push_back(u);
+        p.push_back(pi);
+        rho.push_back(rhoi);
+        mass.push_back(mi);
+        porosity.push_back(phi);
+        type.push_back(t);
+        id.push_back(idi);
+        zone.push_back(z);
+    }
+};
+
+// Solver state that is not a particle field (written to <time>/uniform/solverState).
+struct SolverState
+{
+    long step = 0;
+    double deltaT = 0.0;
+    long nextId = 0;
+    double volumeIn = 0.0, volumeOut = 0.0;
+    long removedAtInlet = 0, removedAtOutlet = 0, lost = 0;
+};
+
+// Writes the fields into `dir` (created), each file atomically.
+void writeParticleTable(const std::filesystem::path& dir, const std::string& timeName,
+                        const ParticleTable& t, int precision);
+ParticleTable readParticleTable(const std::filesystem::path& dir);
+
+void writeSolverState(const std::filesystem::path& dir, const std::string& timeName, const SolverState& s);
+SolverState readSolverState(const std::filesystem::path& dir); // zeros when the file is absent
+
+} // namespace seep

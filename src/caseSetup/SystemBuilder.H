@@ -1,0 +1,21 @@
+// Between the stored particle table (a time directory) and the solver's particle sets.
+#pragma once
+
+#include "CaseSettings.H"
+#include "ParticleBlocks.H"
+#include "ParticleTable.H"
+#include "System.H"
+
+namespace seep {
+
+// Sorts the table's particles into fluid, wall and soil sets, attaches the soil zones' drag
+// coefficients (so that editing porousProperties needs no new particles), the open boundaries
+// and the domain box. `tableDir` names the table's directory in error messages.
+System<2> buildSystem(const ParticleTable& table, const CaseSettings& settings, const ParticleBlocks& blocks,
+                      const std::string& tableDir);
+
+// All particles of the system as a table (for writing a time directory); soil zones are
+// labelled by their index in `zoneNames` (the zones of constant/porousProperties).
+ParticleTable toTable(const System<2>& sys, const std::vector<std::string>& zoneNames);
+
+} // namespace seep

@@ -1,0 +1,134 @@
+// OpenFOAM-syntax dictionaries: `key value;`, sub-dictionaries `{ }`, lists `( )`,
+// vectors `(x y z)`, comments, `#include "file"`, `$macro` and scoped `$sub.key` / `$:a.b`.
+// Every entry remembers the file and line it came from so that each error can name them.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace seep {
+
+// A user error in a case file. what() is one ready-to-print message of the form
+//   "<file>:<line>: <message>"   (or "<file>: <message>" when no line applies).
+class InputError : public std::runtime_error
+{
+public:
+    InputError(const std::string& file, int line, const std::string& message);
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+    const std::string& message() const { return message_; }
+
+private:
+    std::string file_;
+    int line_;
+    std::string message_;
+};
+
+// Where a piece of input came from.
+struct SourcePosition
+{
+    std::string file;
+    int line = 0;
+};
+
+// One token of a primitive entry: a word, a number, a quoted string or punctuation `( ) { } ;`.
+struct Token
+{
+    enum class Type { word, number, string, punctuation };
+    Type type = Type::word;
+    std::string text; // as written (strings without quotes)
+    SourcePosition where;
+};
+
+class Dictionary;
+
+// A value: either a sub-dictionary or a sequence of tokens (a primitive entry, which may be a list).
+class Entry
+{
+public:
+    std::string keyword;
+    SourcePosition where;
+    std::vector<Token> tokens;          // empty for a dictionary entry
+    std::shared_ptr<Dictionary> dict;   // non-null for a dictionary entry
+    // Set when a `$macro` named this entry: such user parameters (`H1 10;` used as `$H1`)
+    // are not unknown keywords to checkKeywords.
+    mutable bool usedAsMacro = false;
+
+    bool isDict() const { return dict != nullptr; }
+};
+
+class Dictionary
+{
+public:
+    Dictionary() = default;
+
+    // Parse a file. Handles the FoamFile header (read, checked for syntax, then dropped from the
+    // entries), #include "relative/to/this/file", #includeEtc is not supported (error),
+    // $macro expansion (at parse time, from entries seen earlier in this or enclosing
+    // dictionaries, `$a.b` for nested, `$:a.b` from the top). Throws InputError.
+    static Dictionary readFile(const std::filesystem::path& file);
+    // Same for text held in memory; `fileName` is used in messages and to resolve #include.
+    static Dictionary parse(const std::string& text, const std::string& fileName);
+
+    // Name used in messages: the file path, plus "/sub/dict" for sub-dictionaries.
+    const std::string& name() const { return name_; }
+    const SourcePosition& where() const { return where_; }
+
+    bool found(const std::string& keyword) const;
+    bool isDict(const std::string& keyword) const;
+    const Entry& entry(const std::string& keyword) const; // InputError if missing
+    const Dictionary& subDict(const std::string& keyword) const; // InputError if missing / not a dict
+    std::vector<std::string> keys() const; // in file order
+    const std::vector<Entry>& entries() const { return entries_; }
+
+    // Typed reads of a single-valued entry `key value;`. Errors (missing, wrong type, extra tokens)
+    // name file, line and keyword. Supported T: double, int, long, bool (true/false on/off yes/no),
+    // std::string (a word or a quoted string).
+    template<class T> T get(const std::string& keyword) const;
+    template<class T> T getOrDefault(const std::string& keyword, const T& deflt) const;
+
+    // `key (x y z);` or `key (x y);` -> a vector of exactly n numbers (n = 2 or 3).
+    std::vector<double> getNumbers(const std::string& keyword, std::size_t n) const;
+    // `key (a b c ...);` -> any number of scalars
+    std::vector<double> getScalarList(const std::string& keyword) const;
+    // `key ((x y z) (x y z) ...);` -> list of n-vectors
+    std::vector<std::vector<double>> getVectorList(const std::string& keyword, std::size_t n) const;
+    // `key ( name1 { ... } name2 { ... } { ... } );` -> (name, dictionary) pairs in list order; the
+    // name is empty for an element written as `{ ... }`. Each dictionary keeps its own lines.
+    std::vector<std::pair<std::string, Dictionary>> getDictList(const std::string& keyword) const;
+    // A word that must be one of `allowed`; otherwise an error listing them.
+    std::string getWord(const std::string& keyword, const std::set<std::string>& allowed) const;
+    std::string getWordOrDefault(const std::string& keyword, const std::set<std::string>& allowed,
+                                 const std::string& deflt) const;
+
+    // Errors if any keyword here is not in `allowed` (entries used as macros excepted), suggesting the nearest allowed one
+    // (Levenshtein distance <= 3) as "did you mean 'xxx'?".
+    void checkKeywords(const std::set<std::string>& allowed) const;
+
+    // An error about this dictionary or one of its entries (for range checks done by callers).
+    [[noreturn]] void fail(const std::string& keyword, const std::string& message) const;
+
+    // Building in code (tests, defaults)
+    void set(const std::string& keyword, const std::string& valueText);
+
+private:
+    friend class DictionaryParser;
+    std::string name_;
+    SourcePosition where_;
+    std::vector<Entry> entries_;
+
+    const Entry* lookup(const std::string& keyword) const;
+    void add(Entry entry); // a later duplicate keyword replaces the earlier one
+};
+
+// Nearest of `candidates` to `word` by edit distance, or "" when none is within 3 edits.
+std::string nearestWord(const std::string& word, const std::set<std::string>& candidates);
+
+} // namespace seep

@@ -1,0 +1,50 @@
+// ParaView output: one XML PolyData file (.vtp) per write time, written with VTK's own
+// vtkXMLPolyDataWriter, and one .pvd collection that lists them all with their times.
+#pragma once
+
+#include "FieldFile.H"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace seep {
+
+struct VtkPointData
+{
+    std::vector<Vector3> points;
+    std::vector<std::pair<std::string, const std::vector<double>*>> scalars;
+    std::vector<std::pair<std::string, const std::vector<Vector3>*>> vectors;
+    std::vector<std::pair<std::string, const std::vector<long>*>> labels; // written as Int32/Int64
+};
+
+// Writes `file` (.vtp) with one vertex cell per point so that ParaView shows the points
+// without a Glyph filter. Binary appended, zlib-compressed.
+void writeVtp(const std::filesystem::path& file, const VtkPointData& data);
+
+// A .pvd time series. add() writes the .vtp and rewrites the .pvd atomically; on a restart,
+// construct with `keepUpTo` = the start time so that entries after it are dropped and the
+// ones before are kept (re-read from the existing .pvd if present; an entry is kept when its
+// timestep <= keepUpTo with a relative tolerance of 1e-12). keepUpTo < 0: a fresh series.
+// The directory is created if missing.
+class VtkSeries
+{
+public:
+    VtkSeries(std::filesystem::path directory, std::string baseName, double keepUpTo = -1.0);
+    // Writes <directory>/<baseName>_<index>.vtp (index zero-padded to 6 digits, counting on
+    // after the kept entries) and updates <directory>/<baseName>.pvd. Entries at the same or a
+    // later time than `time` are dropped from the .pvd so that the series stays increasing.
+    void add(double time, const VtkPointData& data);
+    const std::filesystem::path& pvdFile() const { return pvd_; }
+
+private:
+    std::filesystem::path dir_;
+    std::string base_;
+    std::filesystem::path pvd_;
+    std::vector<std::pair<double, std::string>> entries_; // time, file name relative to dir_
+    long next_ = 0; // index of the next .vtp file
+    void writePvd() const;
+};
+
+} // namespace seep

@@ -1,0 +1,86 @@
+// The fused neighbour pass over fluid particles: continuity with density diffusion and the
+// momentum equation (pressure, viscosity) from fluid and wall neighbours, plus gravity.
+// Each term is its own small type (terms/); a term the case does not use is a No... type whose
+// add() is empty, so it costs nothing.
+#pragma once
+
+#include "System.H"
+#include "terms/Continuity.H"
+#include "terms/DensityDiffusion.H"
+#include "terms/PressureGradient.H"
+#include "terms/Viscosity.H"
+
+#include <cmath>
+
+namespace seep {
+
+template<int D, class Kernel, class Diffusion, class Laminar, class Artificial>
+struct FluidForces
+{
+    Kernel kernel;
+    Diffusion diffusion;
+    Laminar laminar;
+    Artificial artificial;
+
+    void operator()(System<D>& sys) const
+    {
+        auto& f = sys.fluid;
+        const auto& w = sys.wall;
+        const double support2 = kernel.support() * kernel.support();
+        const Vec<D> g = sys.g;
+        const auto& order = sys.fluidCells.order();
+        const long n = long(order.size());
+        const Continuity continuity;
+        const PressureGradient pressure;
+
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < n; ++k)
+        {
+            const int a = order[k];
+            if (f.kind[a] != Kind::fluid) continue;
+            Rates<D> R;
+            Pair<D> P;
+            P.rhoa = f.rho[a];
+            P.pa = f.p[a];
+            const Vec<D> xa = f.x[a], va = f.v[a];
+
+            sys.fluidCells.forEachCandidate(xa, [&](int b) {
+                if (b == a) return;
+                P.r = xa - f.x[b];
+                P.r2 = P.r.squaredNorm();
+                if (P.r2 >= support2) return;
+                P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
+                P.mb = f.mass[b];
+                P.rhob = f.rho[b];
+                P.pb = f.p[b];
+                P.vab = va - f.v[b];
+                P.vabVisc = P.vab;
+                P.gDotRab = g.dot(P.r);
+                continuity.add(P, R);
+                diffusion.add(P, R);
+                pressure.add(P, R);
+                laminar.add(P, R);
+                artificial.add(P, R);
+            });
+            sys.wallCells.forEachCandidate(xa, [&](int b) {
+                P.r = xa - w.x[b];
+                P.r2 = P.r.squaredNorm();
+                if (P.r2 >= support2) return;
+                P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
+                P.mb = w.mass[b];
+                P.rhob = w.rho[b];
+                P.pb = w.p[b];
+                P.vab = va - w.v[b];
+                P.vabVisc = va - w.vNoSlip[b];
+                continuity.add(P, R);
+                pressure.add(P, R);
+                laminar.add(P, R);
+                artificial.add(P, R);
+            });
+            f.drhodt[a] = R.drhodt;
+            f.dvdt[a] = R.dvdt + g;
+        }
+    }
+};
+
+} // namespace seep

@@ -1,0 +1,22 @@
+// The numerical choices of system/sphSchemes.
+#pragma once
+
+#include "Kernel.H"
+
+namespace seep {
+
+enum class DiffusionType { none, molteniColagrossi, fourtakas };
+enum class TimeScheme { symplectic };
+
+struct SchemeSettings
+{
+    KernelType kernel = KernelType::wendlandC6;
+    double hOverDp = 1.5;
+    DiffusionType diffusion = DiffusionType::fourtakas;
+    double delta = 0.1;
+    bool laminarViscosity = true;
+    double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
+    TimeScheme timeScheme = TimeScheme::symplectic;
+};
+
+} // namespace seep

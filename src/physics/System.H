@@ -1,0 +1,54 @@
+// Everything the equations act on: the particle sets, the physical constants, the open
+// boundaries and the neighbour lists.
+#pragma once
+
+#include "CellList.H"
+#include "EquationOfState.H"
+#include "OpenBoundary.H"
+#include "Particles.H"
+
+#include <vector>
+
+namespace seep {
+
+struct PhysicalConstants
+{
+    TaitEquationOfState eos;
+    double mu = 1.0e-3; // dynamic viscosity [Pa s]
+};
+
+template<int D>
+struct System
+{
+    FluidParticles<D> fluid;
+    WallParticles<D> wall;
+    SoilParticles<D> soil;
+    std::vector<OpenBoundary> boundaries;
+    BoundaryCounters counters;
+
+    PhysicalConstants constants;
+    Vec<D> g = Vec<D>::Zero();
+    double dp = 0.1;
+    double h = 0.15;
+    long nextId = 0;
+
+    // Box that particles may not leave; a particle found outside is removed and counted lost.
+    Vec<D> domainMin = Vec<D>::Zero(), domainMax = Vec<D>::Zero();
+
+    CellList<D> fluidCells, wallCells, soilCells;
+
+    bool hasSoil() const { return soil.size() > 0; }
+    double gravity() const { return g.norm(); }
+
+    // Neighbour grids over the domain box; walls and soil are fixed, so theirs are built once.
+    void setUpCellLists(double support)
+    {
+        fluidCells.setGrid(domainMin, domainMax, support);
+        wallCells.setGrid(domainMin, domainMax, support);
+        soilCells.setGrid(domainMin, domainMax, support);
+        wallCells.build(wall.x);
+        soilCells.build(soil.x);
+    }
+};
+
+} // namespace seep

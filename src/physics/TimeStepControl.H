@@ -1,0 +1,95 @@
+// Adaptive time step: the smallest of four stability limits, each scaled by its coefficient
+// from controlDict (maxCo, maxForceCo, maxViscousCo, maxDragCo):
+//   courant  C h / max(c_a + |v_a|)          acoustic CFL, c_a = c0 (rho_a/rho0)^((gamma-1)/2)
+//   force    C sqrt(h / max|dv_a/dt|)
+//   viscous  C h^2 rho0 / mu                  laminar viscosity only
+//   drag     C / max lambda_a,  lambda_a = S_a (mu/(k rho_a) + 2 beta |v_a|): the decay rate of the
+//            explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases only
+#pragma once
+
+#include "SoilCoupling.H"
+#include "System.H"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace seep {
+
+struct TimeStepCoefficients
+{
+    double courant = 0.2;
+    double force = 0.25;
+    double viscous = 0.125;
+    double drag = 0.5;
+    double maxDeltaT = 1.0;
+};
+
+struct TimeStepChoice
+{
+    double dt = 0.0;
+    const char* limit = "courant";
+    double maxSpeed = 0.0;
+};
+
+// A fluid particle whose state is not finite: the run cannot go on.
+class DivergenceError : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
+
+template<int D>
+TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& c, bool laminar)
+{
+    const auto& f = sys.fluid;
+    const auto& eos = sys.constants.eos;
+    double cvMax = 0.0, aMax = 0.0, lambdaMax = 0.0, vMax = 0.0;
+    long bad = -1;
+    const long n = long(f.size());
+    const double soundExp = 0.5 * (eos.gamma - 1.0);
+#pragma omp parallel for schedule(static) reduction(max : cvMax, aMax, lambdaMax, vMax, bad)
+    for (long i = 0; i < n; ++i)
+    {
+        const double speed = f.v[i].norm();
+        if (!std::isfinite(speed) || !std::isfinite(f.rho[i]) || !(f.rho[i] > 0.0)) bad = i;
+        vMax = std::max(vMax, speed);
+        if (f.kind[i] != Kind::fluid) continue;
+        cvMax = std::max(cvMax, eos.c0 * std::pow(f.rho[i] / eos.rho0, soundExp) + speed);
+        aMax = std::max(aMax, f.dvdt[i].norm());
+        if (!std::isfinite(f.dvdt[i].squaredNorm())) bad = i;
+        if (sys.hasSoil())
+            lambdaMax = std::max(lambdaMax, f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] +
+                                                                 2.0 * f.dragQuadratic[i] * speed));
+    }
+    if (bad >= 0)
+    {
+        std::ostringstream m;
+        m << "particle " << f.id[bad] << " at (" << f.x[bad].transpose() << ") has velocity ("
+          << f.v[bad].transpose() << "), density " << f.rho[bad] << ", acceleration ("
+          << f.dvdt[bad].transpose() << ")";
+        throw DivergenceError(m.str());
+    }
+
+    TimeStepChoice choice;
+    choice.maxSpeed = vMax;
+    choice.dt = c.maxDeltaT;
+    choice.limit = "maxDeltaT";
+    auto consider = [&](double dt, const char* name) {
+        if (dt < choice.dt)
+        {
+            choice.dt = dt;
+            choice.limit = name;
+        }
+    };
+    consider(c.courant * sys.h / std::max(cvMax, eos.c0), "courant");
+    if (aMax > 0.0) consider(c.force * std::sqrt(sys.h / aMax), "force");
+    if (laminar && sys.constants.mu > 0.0)
+        consider(c.viscous * sys.h * sys.h * eos.rho0 / sys.constants.mu, "viscous");
+    if (lambdaMax > 0.0) consider(c.drag / lambdaMax, "drag");
+    return choice;
+}
+
+} // namespace seep

@@ -1,0 +1,18 @@
+// Pressure term of the momentum equation, paper eq. (15) first sum:
+//   dv_a/dt -= m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
+#pragma once
+
+#include "Pair.H"
+
+namespace seep {
+
+struct PressureGradient
+{
+    template<int D>
+    void add(const Pair<D>& P, Rates<D>& R) const
+    {
+        R.dvdt -= P.mb * (P.pa / (P.rhoa * P.rhoa) + P.pb / (P.rhob * P.rhob)) * P.gradW;
+    }
+};
+
+} // namespace seep

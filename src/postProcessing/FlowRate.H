@@ -1,0 +1,26 @@
+// `type flowRate;` discharge per unit width [m2/s] through the inlet and outlet planes, from the
+// particle volumes that crossed them since the previous write divided by the time between the
+// writes: postProcessing/<name>/<startTime>/flowRate.dat with columns `# Time inflow outflow`.
+#pragma once
+
+#include "FunctionObject.H"
+
+#include <fstream>
+
+namespace seep {
+
+template<int D>
+class FlowRate final : public FunctionObject<D>
+{
+public:
+    FlowRate(const std::string& name, const std::filesystem::path& dir, double interval, double startTime,
+             const System<D>& sys);
+    void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
+
+private:
+    std::ofstream out_;
+    double lastTime_, lastIn_, lastOut_;
+    std::filesystem::path dir_;
+};
+
+} // namespace seep

@@ -1,0 +1,32 @@
+// `type freeSurface;` the water surface line y(x), written to
+// postProcessing/<name>/<time>/freeSurface.xy. Criterion: in each column x the surface is the
+// highest y where the water's Shepard sum sum_b V_b W(x - x_b) equals `threshold` (0.5: half the
+// kernel is water), bracketed on a vertical scan of step dp/4 and refined with Brent's method.
+// Columns without water are left out.
+#pragma once
+
+#include "FunctionObject.H"
+
+namespace seep {
+
+template<int D>
+class FreeSurface final : public FunctionObject<D>
+{
+public:
+    FreeSurface(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
+                double interval, double startTime, int timePrecision, const System<D>& sys);
+    void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
+
+    // The surface heights at the columns (NaN where a column is dry); public for tests.
+    static std::vector<double> surfaceHeights(const System<D>& sys, const RateEvaluator<D>& kernel,
+                                              const std::vector<double>& xs, double yMin, double yMax,
+                                              double threshold);
+
+private:
+    std::filesystem::path dir_;
+    std::vector<double> xs_;
+    double yMin_, yMax_, threshold_;
+    int timePrecision_;
+};
+
+} // namespace seep

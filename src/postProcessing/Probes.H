@@ -1,0 +1,28 @@
+// `type probes;` SPH-interpolated p and U at fixed points, in OpenFOAM's probes layout:
+// postProcessing/<name>/<startTime>/p and .../U. A probe in a dry spot (see PointSample::wet)
+// reports the air's gauge pressure 0 and velocity (0 0 0).
+#pragma once
+
+#include "FunctionObject.H"
+#include "Interpolation.H"
+
+#include <fstream>
+
+namespace seep {
+
+template<int D>
+class Probes final : public FunctionObject<D>
+{
+public:
+    Probes(const std::string& name, const Dictionary& d, const std::filesystem::path& dir, double interval,
+           double startTime);
+    void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
+
+private:
+    std::vector<Vec<D>> points_;
+    bool writeP_ = false, writeU_ = false;
+    std::filesystem::path dir_;
+    std::ofstream p_, U_;
+};
+
+} // namespace seep

@@ -1,0 +1,111 @@
+// Cell-linked neighbour list: a uniform grid of cells as wide as the kernel support, particles
+// bucketed by cell with a counting sort, so that the neighbours of a point are found in the 3^D
+// cells around it. build() allocates only when the particle count or the grid grows.
+#pragma once
+
+#include "Vector.H"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace seep {
+
+template<int D>
+class CellList
+{
+public:
+    CellList() = default;
+
+    // Grid over [lower, upper] with cells of size >= cellSize. Points outside are clamped to the
+    // border cells (callers remove particles that leave the domain).
+    void setGrid(const Vec<D>& lower, const Vec<D>& upper, double cellSize)
+    {
+        lower_ = lower;
+        cell_ = cellSize;
+        nCells_ = 1;
+        for (int d = 0; d < D; ++d)
+        {
+            n_[d] = std::max(1, int(std::ceil((upper[d] - lower[d]) / cellSize)));
+            nCells_ *= n_[d];
+        }
+        start_.assign(nCells_ + 1, 0);
+    }
+
+    void build(const std::vector<Vec<D>>& x)
+    {
+        const int n = int(x.size());
+        cellOf_.resize(n);
+        order_.resize(n);
+        std::fill(start_.begin(), start_.end(), 0);
+        for (int i = 0; i < n; ++i)
+        {
+            cellOf_[i] = cellIndex(x[i]);
+            ++start_[cellOf_[i] + 1];
+        }
+        for (int c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
+        fill_.assign(start_.begin(), start_.end() - 1);
+        for (int i = 0; i < n; ++i) order_[fill_[cellOf_[i]]++] = i;
+    }
+
+    // Calls f(j) for every particle j in the cells around point xi (a superset of the
+    // neighbours: callers test the distance).
+    template<class Fn>
+    void forEachCandidate(const Vec<D>& xi, Fn&& f) const
+    {
+        int c[3] = {0, 0, 0};
+        for (int d = 0; d < D; ++d) c[d] = coord(xi, d);
+        int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+        for (int d = 0; d < D; ++d)
+        {
+            lo[d] = std::max(0, c[d] - 1);
+            hi[d] = std::min(n_[d] - 1, c[d] + 1);
+        }
+        if constexpr (D == 2)
+        {
+            for (int cy = lo[1]; cy <= hi[1]; ++cy)
+            {
+                // cells lo[0]..hi[0] of one row are contiguous in the sorted order
+                const int first = start_[cy * n_[0] + lo[0]];
+                const int last = start_[cy * n_[0] + hi[0] + 1];
+                for (int k = first; k < last; ++k) f(order_[k]);
+            }
+        }
+        else
+        {
+            for (int cz = lo[2]; cz <= hi[2]; ++cz)
+                for (int cy = lo[1]; cy <= hi[1]; ++cy)
+                {
+                    const int row = (cz * n_[1] + cy) * n_[0];
+                    const int first = start_[row + lo[0]];
+                    const int last = start_[row + hi[0] + 1];
+                    for (int k = first; k < last; ++k) f(order_[k]);
+                }
+        }
+    }
+
+    // Particle indices sorted by cell: iterating in this order visits neighbours close together.
+    const std::vector<int>& order() const { return order_; }
+
+private:
+    Vec<D> lower_ = Vec<D>::Zero();
+    double cell_ = 1.0;
+    int n_[3] = {1, 1, 1};
+    int nCells_ = 1;
+    std::vector<int> start_, fill_, cellOf_, order_;
+
+    int coord(const Vec<D>& x, int d) const
+    {
+        const double s = (x[d] - lower_[d]) / cell_;
+        if (!(s > 0.0)) return 0; // also NaN: the divergence check reports such particles
+        return s >= n_[d] ? n_[d] - 1 : int(s);
+    }
+    int cellIndex(const Vec<D>& x) const
+    {
+        int idx = 0;
+        for (int d = D - 1; d >= 0; --d) idx = idx * n_[d] + coord(x, d);
+        return idx;
+    }
+};
+
+} // namespace seep

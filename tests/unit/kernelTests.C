@@ -1,0 +1,110 @@
+// Kernels: normalisation (integral of W over the support is 1), gradient (F r equals dW/dr by
+// finite differences), compact support, in 2-D and 3-D.
+#include "Kernel.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace seep;
+
+namespace {
+
+// Integral of W over the plane (2-D) or space (3-D) by the midpoint rule in r; the kernels are
+// smooth polynomials, so 20000 intervals give the integral to about 1e-9.
+template<class K, int D>
+double integral(const K& k)
+{
+    const int n = 20000;
+    const double R = k.support(), dr = R / n;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+        const double r = (i + 0.5) * dr;
+        sum += k.W(r) * (D == 2 ? 2.0 * pi * r : 4.0 * pi * r * r) * dr;
+    }
+    return sum;
+}
+
+template<class K>
+void checkGradient(const K& k)
+{
+    for (double q = 0.05; q < 2.0; q += 0.0975)
+    {
+        const double r = q * k.h, e = 1e-6 * k.h;
+        const double dWdr = (k.W(r + e) - k.W(r - e)) / (2.0 * e);
+        // relative to the largest slope, central differences are accurate to ~1e-9
+        EXPECT_NEAR(k.F(r) * r, dWdr, 1e-6 * std::abs(k.F(0.5 * k.h) * k.h)) << K::name << " q = " << q;
+    }
+}
+
+template<class K>
+void checkSupport(const K& k)
+{
+    EXPECT_DOUBLE_EQ(k.support(), 2.0 * k.h);
+    EXPECT_EQ(k.W(2.0 * k.h), 0.0);
+    EXPECT_EQ(k.W(2.5 * k.h), 0.0);
+    EXPECT_EQ(k.F(2.0 * k.h), 0.0);
+    EXPECT_GT(k.W(1.99 * k.h), 0.0);
+    EXPECT_LT(k.F(1.0 * k.h), 0.0); // W decreases with r
+}
+
+} // namespace
+
+TEST(Kernel, WendlandC6IsNormalised)
+{
+    EXPECT_NEAR((integral<WendlandC6<2>, 2>(WendlandC6<2>(0.13))), 1.0, 1e-8);
+    EXPECT_NEAR((integral<WendlandC6<3>, 3>(WendlandC6<3>(0.7))), 1.0, 1e-8);
+}
+
+TEST(Kernel, WendlandC2IsNormalised)
+{
+    EXPECT_NEAR((integral<WendlandC2<2>, 2>(WendlandC2<2>(0.13))), 1.0, 1e-8);
+    EXPECT_NEAR((integral<WendlandC2<3>, 3>(WendlandC2<3>(0.7))), 1.0, 1e-8);
+}
+
+TEST(Kernel, CubicSplineIsNormalised)
+{
+    EXPECT_NEAR((integral<CubicSpline<2>, 2>(CubicSpline<2>(0.13))), 1.0, 1e-8);
+    EXPECT_NEAR((integral<CubicSpline<3>, 3>(CubicSpline<3>(0.7))), 1.0, 1e-8);
+}
+
+TEST(Kernel, GradientMatchesFiniteDifferences)
+{
+    checkGradient(WendlandC6<2>(0.2));
+    checkGradient(WendlandC2<2>(0.2));
+    checkGradient(CubicSpline<2>(0.2));
+    checkGradient(WendlandC6<3>(0.2));
+}
+
+TEST(Kernel, CompactSupport)
+{
+    checkSupport(WendlandC6<2>(0.3));
+    checkSupport(WendlandC2<2>(0.3));
+    checkSupport(CubicSpline<2>(0.3));
+    checkSupport(WendlandC6<3>(0.3));
+}
+
+TEST(Kernel, WendlandC6MatchesPaperEquation10)
+{
+    // eq. (10) with alpha_2 = 39/(14 pi h^2): W(q = 1) = alpha (1/2)^8 (1 + 4 + 25/4 + 4)
+    const double h = 0.1;
+    const WendlandC6<2> k(h);
+    const double alpha = 39.0 / (14.0 * pi * h * h);
+    EXPECT_NEAR(k.W(h), alpha * std::pow(0.5, 8) * 15.25, 1e-12 * alpha);
+    EXPECT_NEAR(k.W(0.0), alpha, 1e-12 * alpha);
+}
+
+TEST(Kernel, LatticeSumIsCloseToOne)
+{
+    // Shepard sum of a square lattice of spacing dp with h = 1.5 dp. The lattice sum differs
+    // from the integral (= 1) by the discretisation error of the kernel on the lattice, measured
+    // 0.32 % for Wendland C6 at h/dp = 1.5; bounded here at 0.5 %: the solver's lattice-based
+    // wetness criteria (Shepard 0.5) rely on it being far below that.
+    const double dp = 0.1, h = 1.5 * dp;
+    const WendlandC6<2> k(h);
+    double s = 0.0;
+    for (int i = -5; i <= 5; ++i)
+        for (int j = -5; j <= 5; ++j) s += dp * dp * k.W(dp * std::hypot(i, j));
+    EXPECT_NEAR(s, 1.0, 5e-3);
+}

@@ -1,0 +1,138 @@
+// Equation of state, drag law and the soil interpolation (paper eq. 5, 7-8, 16-17 as corrected
+// in shared/notes/model.md).
+#include "DragLaw.H"
+#include "EquationOfState.H"
+#include "Kernel.H"
+#include "SoilCoupling.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace seep;
+
+TEST(EquationOfState, TaitRoundTripAndSoundSpeed)
+{
+    TaitEquationOfState eos;
+    eos.rho0 = 1000.0;
+    eos.c0 = 100.0;
+    eos.gamma = 7.0;
+    EXPECT_DOUBLE_EQ(eos.B(), 1000.0 * 100.0 * 100.0 / 7.0);
+    EXPECT_DOUBLE_EQ(eos.pressure(1000.0), 0.0);
+    for (double p : {-1e4, 0.0, 1e3, 9.81e4, 5e5}) EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-9 * (1e3 + std::abs(p)));
+    // c^2 = dp/drho
+    const double rho = 1010.0, e = 1e-4;
+    const double dpdrho = (eos.pressure(rho + e) - eos.pressure(rho - e)) / (2 * e);
+    EXPECT_NEAR(eos.soundSpeed(rho), std::sqrt(dpdrho), 1e-6);
+    // 10 m of water at c0 = 100 m/s: (1 + gamma g H / c0^2)^(1/gamma) - 1 = 0.9533 % (to first
+    // order rho0 g H / (B gamma) = 0.981 %)
+    EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, std::pow(1.0 + 7.0 * 98.1 / 1e4, 1.0 / 7.0) - 1.0, 1e-12);
+    EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, 0.009533, 1e-6);
+}
+
+TEST(DragLaw, PaperNumbers)
+{
+    // shared/notes/model.md section 3: phi = 0.5, D50 = 10 mm
+    const double k = kozenyCarman(0.5, 0.01);
+    EXPECT_NEAR(k, 3.3333e-7, 1e-11);
+    EXPECT_NEAR(ergunBeta(k, 0.5), 700.0, 0.5);
+    EXPECT_NEAR(1e-3 / 1000.0 / k, 3.0, 1e-9);       // nu/k
+    EXPECT_NEAR(k * 1000.0 * 9.81 / 1e-3, 3.27, 0.005); // K = k rho g / mu
+    // unit gradient: Ergun Darcy velocity 0.116 m/s
+    DragCoefficients c{1e-3 / k, ergunBeta(k, 0.5)};
+    EXPECT_NEAR(balancedDarcySpeed(c, 1000.0, 1000.0 * 9.81), 0.116, 0.0005);
+}
+
+TEST(DragLaw, MatchesErgunEquation)
+{
+    // Ergun (1952) per unit volume: 150 mu (1-n)^2/(n^3 d^2) q + 1.75 rho (1-n)/(n^3 d) q^2.
+    // Our form (mu/k) q + beta rho q^2 with k from Kozeny-Carman differs from it only in the
+    // n^{3/2} of beta (Ergun: (1-n)/n^3 / d ; ours: 1/(sqrt(150 k) n^{3/2}) = (1-n)/(n^3 d)) -
+    // which is the same: check both terms for several porosities and grain sizes.
+    const double mu = 1e-3, rho = 1000.0;
+    for (double n : {0.3, 0.4, 0.5})
+        for (double d : {2e-4, 1e-3, 1e-2})
+        {
+            const double k = kozenyCarman(n, d);
+            const double q = 0.05;
+            const double ours = mu / k * q + ergunBeta(k, n) * rho * q * q;
+            const double ergun = 150.0 * mu * (1 - n) * (1 - n) / (n * n * n * d * d) * q +
+                                 1.75 * rho * (1 - n) / (n * n * n * d) * q * q;
+            EXPECT_NEAR(ours / ergun, 1.0, 1e-12) << "n " << n << " d " << d;
+        }
+}
+
+TEST(DragLaw, BalancedSpeedSolvesTheQuadratic)
+{
+    const DragCoefficients c{3000.0, 700.0};
+    const double f = 1000.0 * 9.81 * 1.6;
+    const double q = balancedDarcySpeed(c, 1000.0, f);
+    EXPECT_NEAR(c.linear * q + c.quadratic * 1000.0 * q * q, f, 1e-9 * f);
+    const DragCoefficients darcy{9.81e4, 0.0}; // K = 0.1 m/s
+    EXPECT_NEAR(balancedDarcySpeed(darcy, 1000.0, 1000.0 * 9.81), 0.1, 1e-12);
+}
+
+namespace {
+
+// A fluid particle at `xf` near a square lattice of soil particles filling x < 0.
+System<2> soilHalfPlane(double xf, double porosity)
+{
+    System<2> sys;
+    sys.dp = 0.1;
+    sys.h = 0.15;
+    sys.fluid.add(Vec<2>(xf, 0.0), Vec<2>(0.1, 0.0), 1000.0, 0.0, 10.0, Kind::fluid, 0);
+    for (int i = -20; i < 0; ++i)
+        for (int j = -10; j <= 10; ++j)
+        {
+            sys.soil.x.push_back(Vec<2>((i + 0.5) * 0.1, j * 0.1));
+            sys.soil.volume.push_back(0.01);
+            sys.soil.mass.push_back(13.5);
+            sys.soil.porosity.push_back(porosity);
+            sys.soil.dragLinear.push_back(3000.0);
+            sys.soil.dragQuadratic.push_back(700.0);
+            sys.soil.zone.push_back(0);
+            sys.soil.id.push_back(1 + i * 100 + j);
+        }
+    sys.domainMin = Vec<2>(-3, -2);
+    sys.domainMax = Vec<2>(3, 2);
+    sys.setUpCellLists(0.3);
+    return sys;
+}
+
+} // namespace
+
+TEST(SoilCoupling, PorosityAndShepardInsideAndOutside)
+{
+    const WendlandC6<2> k(0.15);
+    // deep inside: S = 1 to the lattice error, phi = the soil's porosity (eq. 17)
+    auto inside = soilHalfPlane(-1.0, 0.4);
+    interpolateSoil(inside, k);
+    EXPECT_NEAR(inside.fluid.soilShepard[0], 1.0, 1e-3);
+    EXPECT_NEAR(inside.fluid.porosity[0], 0.4, 1e-12);
+    EXPECT_NEAR(inside.fluid.dragLinear[0], 3000.0, 1e-9);
+    // on the soil's face: half a kernel of soil, porosity still that of the soil
+    auto face = soilHalfPlane(0.0, 0.4);
+    interpolateSoil(face, k);
+    EXPECT_NEAR(face.fluid.soilShepard[0], 0.5, 0.01);
+    EXPECT_NEAR(face.fluid.porosity[0], 0.4, 1e-12);
+    // beyond the support: no soil, free water (phi = 1, no drag)
+    auto outside = soilHalfPlane(0.31, 0.4);
+    interpolateSoil(outside, k);
+    EXPECT_EQ(outside.fluid.soilShepard[0], 0.0);
+    EXPECT_EQ(outside.fluid.porosity[0], 1.0);
+    addDrag(outside);
+    EXPECT_EQ(outside.fluid.dvdt[0].norm(), 0.0);
+}
+
+TEST(SoilCoupling, DragAccelerationIsTheCorrectedEquation15)
+{
+    const WendlandC6<2> k(0.15);
+    auto sys = soilHalfPlane(-1.0, 0.5);
+    interpolateSoil(sys, k);
+    sys.fluid.dvdt[0].setZero();
+    addDrag(sys);
+    const double S = sys.fluid.soilShepard[0], v = 0.1;
+    // -S (mu/(k rho) + beta |v|) v with mu/k = 3000, rho = 1000, beta = 700
+    EXPECT_NEAR(sys.fluid.dvdt[0][0], -S * (3.0 + 700.0 * v) * v, 1e-12);
+    EXPECT_EQ(sys.fluid.dvdt[0][1], 0.0);
+}
