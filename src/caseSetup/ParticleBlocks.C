@@ -58,7 +58,7 @@ void requireMultiple(const Dictionary& b, const char* key, double length, double
 
 OpenBoundary readOpenBoundary(const std::string& name, const Dictionary& b, double dp, int defaultLayers)
 {
-    b.checkKeywords({"type", "plane", "direction", "level", "layers", "base"});
+    b.checkKeywords({"type", "plane", "direction", "level", "layers", "base", "top"});
     OpenBoundary o;
     o.name = name;
     o.kind = b.get<std::string>("type") == "inlet" ? Kind::inlet : Kind::outlet;
@@ -68,6 +68,8 @@ OpenBoundary readOpenBoundary(const std::string& name, const Dictionary& b, doub
     o.level = b.get<double>("level");
     o.base = b.getOrDefault<double>("base", 0.0);
     if (!(o.level > o.base)) b.fail("level", "level must lie above base");
+    o.top = b.getOrDefault<double>("top", o.level);
+    if (!(o.top > o.base)) b.fail("top", "top must lie above base");
     o.layers = b.getOrDefault<int>("layers", defaultLayers);
     if (o.layers < defaultLayers)
         b.fail("layers", "an open boundary needs at least " + std::to_string(defaultLayers) +
@@ -204,7 +206,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
         {
             const OpenBoundary o = readOpenBoundary(name, b, dp, supportLayers(settings));
             const Kind kind = o.kind;
-            for (double y : lattice(o.base, o.level, dp))
+            for (double y : lattice(o.base, std::min(o.level, o.top), dp))
                 for (int k = 0; k < o.layers; ++k)
                 {
                     const double s = (double(k) + 0.5) * dp;

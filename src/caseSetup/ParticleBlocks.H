@@ -5,7 +5,9 @@
 //   soil    box ...; zone NAME (a zone of constant/porousProperties)
 //   wall    box ...; either filled with dummy particles, or with `sides (bottom left right top)`
 //           the box is the space they enclose and `layers N` dummy layers are put outside those sides
-//   inlet   plane X; direction +1|-1 (flow along x); level Y; layers N; base Y0
+//   inlet   plane X; direction +1|-1 (flow along x); level Y; layers N; base Y0; top Y1 (the
+//           buffer is filled from base to min(level, top): a top below the level is a closed
+//           conduit under pressure)
 //   outlet  the same; the buffer lies downstream of the plane
 #pragma once
 

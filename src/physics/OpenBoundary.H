@@ -1,12 +1,13 @@
 // Inlet and outlet buffers (shared/notes/model.md section 5). A buffer is a band of particles
 // `layers * dp` deep behind a plane normal to x; water crosses the plane in the direction `e`
 // (+1 or -1 along x). Buffer particles are not integrated: they carry the hydrostatic state of
-// the level the boundary holds, and move with the normal velocity of the fluid mirrored across
+// the level the boundary holds, and move with the normal velocity of the fluid just in front of
 // the plane (the fluid decides how much water flows, the buffer holds the level).
 //  - inlet:  buffer on the upstream side; a buffer particle that crosses the plane becomes fluid
 //            and is replaced one buffer depth behind; fluid that flows back through it is removed.
 //  - outlet: buffer on the downstream side; fluid that crosses the plane joins the buffer, buffer
-//            particles leaving its far end are removed, and those flowing back become fluid.
+//            particles leaving its far end are removed, and those flowing back become fluid and
+//            (below the level) are replaced one buffer depth downstream.
 #pragma once
 
 #include "Particles.H"
@@ -23,6 +24,7 @@ struct OpenBoundary
     double direction = 1.0; // flow direction along x
     double level = 0.0;     // free-surface height held (y)
     double base = 0.0;      // y of the bottom of the buffer
+    double top = 0.0;       // y above which the buffer holds no particles (a lid), >= base
     int layers = 4;
     double dp = 0.1;
 

@@ -81,7 +81,7 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
     DiffusionV diffusion = s.diffusion == DiffusionType::none ? DiffusionV(NoDensityDiffusion{})
                            : s.diffusion == DiffusionType::molteniColagrossi
                                ? DiffusionV(MolteniColagrossi{deltaHC0})
-                               : DiffusionV(Fourtakas{deltaHC0, eos.rho0, eos.rho0 / eos.B(), 1.0 / eos.gamma});
+                               : DiffusionV(Fourtakas{deltaHC0, eos.rho0 / (eos.c0 * eos.c0)});
     const double eta2 = 0.01 * h * h;
     LaminarV laminar = s.laminarViscosity ? LaminarV(LaminarViscosity{sys.constants.mu, eta2})
                                           : LaminarV(NoLaminarViscosity{});

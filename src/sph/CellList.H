@@ -1,6 +1,8 @@
-// Cell-linked neighbour list: a uniform grid of cells as wide as the kernel support, particles
-// bucketed by cell with a counting sort, so that the neighbours of a point are found in the 3^D
-// cells around it. build() allocates only when the particle count or the grid grows.
+// Cell-linked neighbour list: a uniform grid of cells half as wide as the kernel support,
+// particles bucketed by cell with a counting sort, so that the neighbours of a point are found in
+// the 5^D cells around it (in 2-D these hold 25 (h)^2 of area against 36 h^2 for 3x3 cells of
+// the full support: fewer candidates per neighbour). build() allocates only when the particle
+// count or the grid grows.
 #pragma once
 
 #include "Vector.H"
@@ -17,16 +19,16 @@ class CellList
 public:
     CellList() = default;
 
-    // Grid over [lower, upper] with cells of size >= cellSize. Points outside are clamped to the
-    // border cells (callers remove particles that leave the domain).
-    void setGrid(const Vec<D>& lower, const Vec<D>& upper, double cellSize)
+    // Grid over [lower, upper] for neighbours closer than `support`. Points outside are clamped
+    // to the border cells (callers remove particles that leave the domain).
+    void setGrid(const Vec<D>& lower, const Vec<D>& upper, double support)
     {
         lower_ = lower;
-        cell_ = cellSize;
+        cell_ = support / reach;
         nCells_ = 1;
         for (int d = 0; d < D; ++d)
         {
-            n_[d] = std::max(1, int(std::ceil((upper[d] - lower[d]) / cellSize)));
+            n_[d] = std::max(1, int(std::ceil((upper[d] - lower[d]) / cell_)));
             nCells_ *= n_[d];
         }
         start_.assign(nCells_ + 1, 0);
@@ -48,6 +50,8 @@ public:
         for (int i = 0; i < n; ++i) order_[fill_[cellOf_[i]]++] = i;
     }
 
+    static constexpr int reach = 2; // cells per support radius
+
     // Calls f(j) for every particle j in the cells around point xi (a superset of the
     // neighbours: callers test the distance).
     template<class Fn>
@@ -58,8 +62,8 @@ public:
         int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
         for (int d = 0; d < D; ++d)
         {
-            lo[d] = std::max(0, c[d] - 1);
-            hi[d] = std::min(n_[d] - 1, c[d] + 1);
+            lo[d] = std::max(0, c[d] - reach);
+            hi[d] = std::min(n_[d] - 1, c[d] + reach);
         }
         if constexpr (D == 2)
         {

@@ -1,0 +1,14 @@
+# End-to-end tests: each copies a case, runs blockParticles and seepSphFoam, checks the output.
+function(seep_case_test name)
+    add_executable(${name} ${name}.C)
+    target_link_libraries(${name} PRIVATE seepIO seepPhysics GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+        SEEPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SEEPSPH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+        SEEPSPH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/cases")
+    add_dependencies(${name} seepSphFoam blockParticles)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS integration)
+endfunction()
+
+seep_case_test(tankTest)
+seep_case_test(soilColumnTest)

@@ -52,7 +52,7 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
               << "  left the domain " << k.lost << '\n'
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"
-              << std::defaultfloat;
+              << std::defaultfloat << std::setprecision(6);
     std::cout.flush();
 }
 
@@ -79,7 +79,7 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
               << k.volumeOut << " m2\n"
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\nEnd\n"
-              << std::defaultfloat;
+              << std::defaultfloat << std::setprecision(6);
 }
 
 } // namespace seep

@@ -5,8 +5,6 @@
 
 #include "Pair.H"
 
-#include <cmath>
-
 namespace seep {
 
 struct NoDensityDiffusion
@@ -30,20 +28,19 @@ struct MolteniColagrossi
 };
 
 // Fourtakas et al. (2019): subtract the hydrostatic part of the density difference,
-//   rho^H_ab = rho0 ((1 + rho0 g.(x_a - x_b)/B)^(1/gamma) - 1),
+//   rho^H_ab = rho0 ((1 + rho0 g.(x_a - x_b)/B)^(1/gamma) - 1) = rho0 g.(x_a - x_b) / c0^2 + O(eps^2),
+// eps = rho0 |g| 2h / B < 1e-3 for any sensible c0, so the linear form is used (no pow per pair),
 // so that water at rest sees no diffusion and does not drift (Molteni-Colagrossi does).
 struct Fourtakas
 {
     static constexpr bool active = true;
     double deltaHC0;
-    double rho0;
-    double rho0OverB; // rho0 / B
-    double invGamma;
+    double rho0OverC02; // rho0 / c0^2
 
     template<int D>
     void add(const Pair<D>& P, Rates<D>& R) const
     {
-        const double rhoH = rho0 * (std::pow(1.0 + rho0OverB * P.gDotRab, invGamma) - 1.0);
+        const double rhoH = rho0OverC02 * P.gDotRab;
         const double psi = 2.0 * (P.rhoa - P.rhob - rhoH) / P.r2;
         R.drhodt += deltaHC0 * (P.mb / P.rhob) * psi * P.r.dot(P.gradW);
     }

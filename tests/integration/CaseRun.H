@@ -1,0 +1,101 @@
+// Runs a case end to end for an integration test: copies a case (a tutorial or one under
+// tests/integration/cases) to a scratch directory of the build tree, lets the test override
+// dictionary entries (appended entries win, OpenFOAM's rule for duplicate keywords), runs the
+// real applications and reads their output back.
+#pragma once
+
+#include "FieldFile.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace seep::test {
+
+namespace fs = std::filesystem;
+
+class CaseRun
+{
+public:
+    // `source` relative to the source tree, e.g. "tutorials/hydrostatic/tank"
+    CaseRun(const std::string& source, const std::string& name)
+        : dir_(fs::path(SEEPSPH_TEST_SCRATCH) / name)
+    {
+        fs::remove_all(dir_);
+        fs::create_directories(dir_.parent_path());
+        fs::copy(fs::path(SEEPSPH_SOURCE_DIR) / source, dir_, fs::copy_options::recursive);
+    }
+
+    const fs::path& dir() const { return dir_; }
+
+    void append(const std::string& file, const std::string& text) const
+    {
+        std::ofstream out(dir_ / file, std::ios::app);
+        out << '\n' << text << '\n';
+    }
+
+    // Runs an application on the case; returns its exit code. Output goes to log.<app>.
+    int run(const std::string& app) const
+    {
+        const std::string cmd = std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " + dir_.string() + " > " +
+                                (dir_ / ("log." + app)).string() + " 2>&1";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    std::string log(const std::string& app) const { return readText(dir_ / ("log." + app)); }
+
+    static std::string readText(const fs::path& file)
+    {
+        std::ifstream in(file);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    // Numeric rows of a whitespace-separated table, `#` lines skipped, `(`/`)` removed.
+    static std::vector<std::vector<double>> readTable(const fs::path& file)
+    {
+        std::vector<std::vector<double>> rows;
+        std::ifstream in(file);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (line.empty() || line[0] == '#') continue;
+            for (char& c : line)
+                if (c == '(' || c == ')') c = ' ';
+            std::istringstream s(line);
+            std::vector<double> row;
+            double v;
+            while (s >> v) row.push_back(v);
+            if (!row.empty()) rows.push_back(row);
+        }
+        return rows;
+    }
+
+    // Mean of column `col` over the rows with time (column 0) in [t0, t1].
+    static double mean(const std::vector<std::vector<double>>& rows, std::size_t col, double t0, double t1)
+    {
+        double sum = 0.0;
+        int n = 0;
+        for (const auto& r : rows)
+            if (r[0] >= t0 && r[0] <= t1 && col < r.size())
+            {
+                sum += r[col];
+                ++n;
+            }
+        EXPECT_GT(n, 0) << "no rows between " << t0 << " and " << t1;
+        return n ? sum / n : std::nan("");
+    }
+
+private:
+    fs::path dir_;
+};
+
+} // namespace seep::test

@@ -1,0 +1,50 @@
+// Horizontal soil column in a closed conduit (tests/integration/cases/soilColumn): soil of length
+// L = 2 m between an inlet holding the head H1 = 1.5 m and an outlet holding H2 = 1 m. The flow
+// is 1-D and uniform, so the Darcy velocity must balance the drag law at the gradient
+// i = (H1 - H2)/L = 0.25 (shared/notes/model.md section 4).
+#include "CaseRun.H"
+#include "DragLaw.H"
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+// Mean over t in [1.5, 3] s of the discharge through the three sections inside the soil.
+double measuredDischarge(const CaseRun& c)
+{
+    const auto q = CaseRun::readTable(c.dir() / "postProcessing/discharge/0/sectionFlow.dat");
+    return (CaseRun::mean(q, 1, 1.5, 3.0) + CaseRun::mean(q, 2, 1.5, 3.0) + CaseRun::mean(q, 3, 1.5, 3.0)) / 3.0;
+}
+
+// Tolerance 4 %: the water is compressible (density varies by rho g (H1 - H2)/(rho0 c0^2)
+// = 1.2 % along the column at c0 = 20 m/s), the open boundaries lose part of the head across
+// their interface (1.6 % measured, see OpenBoundaryState.H), and the 1.5 s mean of the sampled
+// section flux carries about 1.2 % of noise.
+constexpr double tolerance = 0.04;
+constexpr double rho = 1000.0, g = 9.81, i = 0.25, height = 1.0;
+
+} // namespace
+
+TEST(SoilColumn, ErgunDischarge)
+{
+    CaseRun c("tests/integration/cases/soilColumn", "soilColumnErgun");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    // D50 = 10 mm, porosity 0.5: k = 3.33e-7 m2, beta = 700 1/m -> q = 0.0571 m2/s
+    const double k = kozenyCarman(0.5, 0.01);
+    const DragCoefficients drag{1e-3 / k, ergunBeta(k, 0.5)};
+    const double expected = height * balancedDarcySpeed(drag, rho, rho * g * i);
+    EXPECT_NEAR(expected, 0.0571, 0.0001);
+    EXPECT_NEAR(measuredDischarge(c), expected, tolerance * expected);
+}
+
+TEST(SoilColumn, DarcyDischarge)
+{
+    CaseRun c("tests/integration/cases/soilColumn", "soilColumnDarcy");
+    c.append("constant/porousProperties", "zones { column { dragLaw Darcy; K 0.05; porosity 0.5; } }");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    const double expected = 0.05 * i * height; // Darcy: q = K i b = 0.0125 m2/s
+    EXPECT_NEAR(measuredDischarge(c), expected, tolerance * expected);
+}

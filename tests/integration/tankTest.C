@@ -1,0 +1,61 @@
+// Hydrostatic tank (tutorials/hydrostatic/tank at dp = 0.04 m): water 1 m deep at rest must stay
+// at rest with the hydrostatic pressure p = rho0 g (H - y).
+#include "CaseRun.H"
+
+using namespace seep;
+using namespace seep::test;
+
+TEST(HydrostaticTank, PressureAndRest)
+{
+    CaseRun c("tutorials/hydrostatic/tank", "tank");
+    c.append("system/blockParticlesDict", "dp 0.04;");
+    c.append("system/controlDict", "endTime 5;\nwriteInterval 1;");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+
+    // Probes at y = 0.05, 0.5, 0.9 below the 1 m surface. Mean over the last 2 s: the acoustic
+    // oscillation started by the lattice start (period 4H/c0 = 0.1 s) averages out over 20 periods.
+    // Tolerance: rho0 g dp / 2 = 196 Pa, the head of the half spacing by which the top row of
+    // particles lies below the nominal level, the resolution limit of where the surface is.
+    const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
+    const double ys[] = {0.05, 0.5, 0.9};
+    for (int i = 0; i < 3; ++i)
+    {
+        const double expected = 1000.0 * 9.81 * (1.0 - ys[i]);
+        EXPECT_NEAR(CaseRun::mean(p, std::size_t(i + 1), 3.0, 5.0), expected, 0.5 * 1000.0 * 9.81 * 0.04)
+            << "probe at y = " << ys[i];
+    }
+
+    // At rest. The lattice start is not an exact discrete equilibrium at the free surface: the
+    // surface rows settle by up to dp/2, which, undamped, would give speeds up to sqrt(g dp)
+    // = 0.63 m/s = 20 % of sqrt(g H). Viscosity and density diffusion must have removed most of
+    // it: the largest speed below 5 % of sqrt(g H) and the mean below 1 % of it (measured at
+    // 2.2 % and 0.32 % on 2026-12-13), and the kinetic energy must not grow.
+    auto speeds = [&](const std::string& time) {
+        const auto U = readVectorField(c.dir() / time / "U");
+        const auto type = readLabelField(c.dir() / time / "type");
+        std::vector<double> v;
+        for (std::size_t i = 0; i < U.size(); ++i)
+            if (type[i] == 0) v.push_back(std::hypot(U[i][0], U[i][1]));
+        return v;
+    };
+    auto kinetic = [&](const std::string& time) {
+        double k = 0.0;
+        for (double v : speeds(time)) k += 0.5 * v * v;
+        return k;
+    };
+    const double vRef = std::sqrt(9.81 * 1.0);
+    const auto v = speeds("5");
+    double vmax = 0.0, vmean = 0.0;
+    for (double s : v)
+    {
+        vmax = std::max(vmax, s);
+        vmean += s / double(v.size());
+    }
+    EXPECT_LT(vmax, 0.05 * vRef);
+    EXPECT_LT(vmean, 0.01 * vRef);
+    double kBefore = 0.0;
+    for (const char* t : {"1", "2", "3", "4"}) kBefore = std::max(kBefore, kinetic(t));
+    EXPECT_LE(kinetic("5"), kBefore);
+    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0"), std::string::npos);
+}
