@@ -77,11 +77,12 @@ void writeSolverState(const fs::path& dir, const std::string& timeName, const So
       << "step            " << s.step << ";\n"
       << "deltaT          " << s.deltaT << ";\n"
       << "nextId          " << s.nextId << ";\n"
-      << "volumeIn        " << s.volumeIn << ";\n"
-      << "volumeOut       " << s.volumeOut << ";\n"
-      << "removedAtInlet  " << s.removedAtInlet << ";\n"
-      << "removedAtOutlet " << s.removedAtOutlet << ";\n"
-      << "lost            " << s.lost << ";\n";
+      << "volumeIn        " << s.counters.volumeIn << ";\n"
+      << "volumeOut       " << s.counters.volumeOut << ";\n"
+      << "emitted         " << s.counters.emitted << ";\n"
+      << "removed         " << s.counters.removed << ";\n"
+      << "lost            " << s.counters.lost << ";\n"
+      << "intoWalls       " << s.counters.intoWalls << ";\n";
     writeFileAtomically(dir / "solverState", o.str());
 }
 
@@ -94,11 +95,12 @@ SolverState readSolverState(const fs::path& dir)
     s.step = d.get<long>("step");
     s.deltaT = d.get<double>("deltaT");
     s.nextId = d.get<long>("nextId");
-    s.volumeIn = d.get<double>("volumeIn");
-    s.volumeOut = d.get<double>("volumeOut");
-    s.removedAtInlet = d.get<long>("removedAtInlet");
-    s.removedAtOutlet = d.get<long>("removedAtOutlet");
-    s.lost = d.get<long>("lost");
+    s.counters.volumeIn = d.get<double>("volumeIn");
+    s.counters.volumeOut = d.get<double>("volumeOut");
+    s.counters.emitted = d.get<long>("emitted");
+    s.counters.removed = d.get<long>("removed");
+    s.counters.lost = d.get<long>("lost");
+    s.counters.intoWalls = d.get<long>("intoWalls");
     return s;
 }
 

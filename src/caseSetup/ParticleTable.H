@@ -3,6 +3,7 @@
 #pragma once
 
 #include "FieldFile.H"
+#include "OpenBoundary.H"
 
 #include <filesystem>
 #include <string>
@@ -39,8 +40,7 @@ struct SolverState
     long step = 0;
     double deltaT = 0.0;
     long nextId = 0;
-    double volumeIn = 0.0, volumeOut = 0.0;
-    long removedAtInlet = 0, removedAtOutlet = 0, lost = 0;
+    BoundaryCounters counters;
 };
 
 // Writes the fields into `dir` (created), each file atomically.

@@ -455,7 +455,7 @@ std::vector<long> readLabelField(const std::filesystem::path& file)
     return readField<long>(file, "labelField", [](Scanner& s) { return s.integer(); });
 }
 
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text)
+std::filesystem::path temporaryPathFor(const std::filesystem::path& file)
 {
     const std::filesystem::path dir = file.parent_path();
     if (!dir.empty()) {
@@ -468,6 +468,12 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
     }
     std::filesystem::path tmp = file;
     tmp += ".tmp" + std::to_string(static_cast<long>(::getpid()));
+    return tmp;
+}
+
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text)
+{
+    const std::filesystem::path tmp = temporaryPathFor(file);
 
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) {

@@ -38,6 +38,10 @@ std::vector<long> readLabelField(const std::filesystem::path& file);
 // Readers accept any white space and // and /* */ comments, the one-line form `3(1 2 3)` and
 // OpenFOAM's uniform-list form `3{1.5}`. Writers throw std::runtime_error on I/O errors.
 
+// The temporary name `file` is written under before it is renamed into place (its directory is
+// created if missing).
+std::filesystem::path temporaryPathFor(const std::filesystem::path& file);
+
 // Write `text` to `file` atomically (`<file>.tmp<pid>` in the same directory, then rename).
 // Missing parent directories are created.
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text);

@@ -234,17 +234,7 @@ void writeVtp(const std::filesystem::path& file, const VtkPointData& data)
         pd->AddArray(a);
     }
 
-    const std::filesystem::path dir = file.parent_path();
-    if (!dir.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (ec) {
-            throw std::runtime_error("cannot create directory " + dir.string() + ": " +
-                                     ec.message());
-        }
-    }
-    std::filesystem::path tmp = file;
-    tmp += ".tmp" + std::to_string(static_cast<long>(::getpid()));
+    const std::filesystem::path tmp = temporaryPathFor(file);
 
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(tmp.c_str());

@@ -62,6 +62,10 @@ struct FluidForces
                 laminar.add(P, R);
                 artificial.add(P, R);
             });
+            // A wall pushes but never pulls: against walls a negative water pressure counts as
+            // zero, so that the free surface does not stick to them (and no tension drags
+            // particles into them).
+            P.pa = std::max(0.0, f.p[a]);
             sys.wallCells.forEachCandidate(xa, [&](int b) {
                 P.r = xa - w.x[b];
                 P.r2 = P.r.squaredNorm();

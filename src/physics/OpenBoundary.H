@@ -1,16 +1,26 @@
-// Inlet and outlet buffers (shared/notes/model.md section 5). A buffer is a band of particles
-// `layers * dp` deep behind a plane normal to x; water crosses the plane in the direction `e`
-// (+1 or -1 along x). Buffer particles are not integrated: they carry the hydrostatic state of
-// the level the boundary holds, and move with the normal velocity of the fluid just in front of
-// the plane (the fluid decides how much water flows, the buffer holds the level).
-//  - inlet:  buffer on the upstream side; a buffer particle that crosses the plane becomes fluid
-//            and is replaced one buffer depth behind; fluid that flows back through it is removed.
-//  - outlet: buffer on the downstream side; fluid that crosses the plane joins the buffer, buffer
-//            particles leaving its far end are removed, and those flowing back become fluid and
-//            (below the level) are replaced one buffer depth downstream.
+// Inlet and outlet buffers (shared/notes/model.md section 5): each stands for a reservoir at
+// rest whose free surface is at `level`, beyond a plane normal to x. The buffer is a band
+// `layers * dp` deep behind the plane, filled up to the level (or a lid `top`). Its particles are
+// not integrated: they carry the hydrostatic pressure of the level and move along x with the
+// water's velocity just in front of the plane (the water decides how much flows, the reservoir
+// holds the level).
+// After each step:
+//  - a buffer particle that crossed the plane into the domain becomes water (counted in), and a
+//    copy takes its place one buffer depth further back, so the reservoir stays full;
+//  - water that crossed an outlet plane joins the outlet's buffer on its way out (counted out),
+//    and the outlet's buffer particles that leave its far end are removed;
+//  - water that flowed back across an inlet plane is removed (counted out), and inlet buffer
+//    particles drawn back beyond the far end wrap round to the front of their row.
+// So each inlet row stays a regular lattice whose copies land exactly one depth behind.
+// Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
+// -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
+// and in the log and flowRate, inflow counts at inlets and outflow at outlets.
 #pragma once
 
 #include "Particles.H"
+
+#include <algorithm>
+#include <cmath>
 
 #include <string>
 
@@ -31,24 +41,32 @@ struct OpenBoundary
     double depth() const { return layers * dp; }
     // Signed distance along the flow direction from the plane.
     double s(double x) const { return direction * (x - plane); }
-    // The buffer band with a margin of two spacings on both sides: a buffer particle of this
-    // boundary is always inside it (particles move less than dp per step).
+    // Distance from the plane into the domain (negative inside the buffer).
+    double intoDomain(double x) const { return kind == Kind::inlet ? s(x) : -s(x); }
+    // x of a point `d` into the domain from the plane.
+    double xAt(double d) const { return plane + (kind == Kind::inlet ? d : -d) * direction; }
+    // The buffer band and two spacings beyond it on either side (water particles move less than
+    // dp per step, so one that crossed the plane is still inside).
     bool claims(double x) const
     {
-        const double si = s(x);
-        return kind == Kind::inlet ? (si >= -depth() - 2.0 * dp && si < 2.0 * dp)
-                                   : (si >= -2.0 * dp && si < depth() + 2.0 * dp);
+        const double d = intoDomain(x);
+        return d >= -depth() - 2.0 * dp && d < 2.0 * dp;
     }
+    // Heights of the buffer rows: base + (j + 1/2) dp below min(level, top).
+    int rows() const { return int(std::lround((std::min(level, top) - base) / dp)); }
+    double rowHeight(int j) const { return base + (double(j) + 0.5) * dp; }
 };
 
-// Net volume (per unit width in 2-D) that crossed each boundary, counted from particle crossings.
+// Net volume (per unit width in 2-D) that crossed the boundaries, from the particles emitted and
+// removed there, and the particle counts.
 struct BoundaryCounters
 {
-    double volumeIn = 0.0;  // inlet planes, positive into the domain
-    double volumeOut = 0.0; // outlet planes, positive out of the domain
-    long removedAtOutlet = 0;
-    long removedAtInlet = 0; // fluid that flowed back out through an inlet
-    long lost = 0;           // particles that left the domain box elsewhere
+    double volumeIn = 0.0;  // through inlet planes, positive into the domain
+    double volumeOut = 0.0; // through outlet planes, positive out of the domain
+    long emitted = 0;       // buffer particles that became water
+    long removed = 0;       // outlet buffer particles that left the buffer's far end
+    long lost = 0;          // water particles that left the domain box elsewhere
+    long intoWalls = 0;     // water particles found inside a wall (and removed)
 };
 
 } // namespace seep

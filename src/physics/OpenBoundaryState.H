@@ -1,5 +1,5 @@
-// Per-step work of the inlet/outlet buffers (see OpenBoundary.H): impose their state, then move
-// particles between buffer and fluid after each step.
+// Per-step work of the inlet/outlet buffers (see OpenBoundary.H): impose their state before
+// each rate evaluation, and exchange water with them after each step.
 #pragma once
 
 #include "System.H"
@@ -8,18 +8,39 @@
 
 namespace seep {
 
-// Buffer particles: hydrostatic pressure of the level held, and the normal velocity of the fluid
-// Shepard-interpolated at the point h/2 in front of the plane at the particle's height (of the
-// distances tried, 0, h/2, h and 2h, h/2 lost the least head across the interface of a soil
-// column: 1.6 % against 3.5 %, 6 % and 12 %). Sampling at a fixed distance (not at each particle's mirror point) moves every particle
-// of a row alike, so the buffer stays a regular lattice and its refills land exactly one buffer
-// depth behind.
+// Distance in front of the plane at which the water's velocity is sampled for a buffer: of 0,
+// h/2, h and 2h, h/2 lost the least head across the buffers of a soil column (at the outlet
+// 1.6 % against 3.5 %, 6 % and 12 %; at the inlet 2h lost 10 to 17 % where h/2 lost 0 to 3 %).
+inline double samplingDistance(double h) { return 0.5 * h; }
+
+// Shepard-interpolated x-velocity of the water (fluid particles only) at `x`; 0 where there is
+// less than a tenth of a kernel of water (no meaningful velocity to take over).
+template<int D, class Kernel>
+double waterVelocityX(const System<D>& sys, const Kernel& kernel, const Vec<D>& x)
+{
+    const auto& f = sys.fluid;
+    const double support2 = kernel.support() * kernel.support();
+    double sumVW = 0.0, sumUW = 0.0;
+    sys.fluidCells.forEachCandidate(x, [&](int j) {
+        if (f.kind[j] != Kind::fluid) return;
+        const double r2 = (x - f.x[j]).squaredNorm();
+        if (r2 >= support2) return;
+        const double VW = f.mass[j] / f.rho[j] * kernel.W(std::sqrt(r2));
+        sumVW += VW;
+        sumUW += f.v[j][0] * VW;
+    });
+    return sumVW > 0.1 ? sumUW / sumVW : 0.0;
+}
+
+// Buffer particles: hydrostatic pressure of the level held, and the water's velocity along x in
+// front of the plane at the particle's height. Sampling at a fixed distance, not at each
+// particle's mirror point, moves every particle of a row alike, so a row stays a regular lattice
+// and its refills land exactly one buffer depth behind.
 template<int D, class Kernel>
 void imposeBufferState(System<D>& sys, const Kernel& kernel)
 {
     if (sys.boundaries.empty()) return;
     auto& f = sys.fluid;
-    const double support2 = kernel.support() * kernel.support();
     const auto& eos = sys.constants.eos;
     const double gMag = sys.gravity();
     const long n = long(f.size());
@@ -32,99 +53,97 @@ void imposeBufferState(System<D>& sys, const Kernel& kernel)
         {
             if (b.kind != f.kind[i] || !b.claims(f.x[i][0])) continue;
             Vec<D> xs = f.x[i];
-            xs[0] = b.plane + (b.kind == Kind::inlet ? 1.0 : -1.0) * b.direction * 0.5 * sys.h;
-            double sumVW = 0.0, sumUW = 0.0;
-            sys.fluidCells.forEachCandidate(xs, [&](int j) {
-                if (f.kind[j] != Kind::fluid) return;
-                const double r2 = (xs - f.x[j]).squaredNorm();
-                if (r2 >= support2) return;
-                const double VW = f.mass[j] / f.rho[j] * kernel.W(std::sqrt(r2));
-                sumVW += VW;
-                sumUW += f.v[j][0] * VW;
-            });
-            Vec<D> v = Vec<D>::Zero();
-            // With under a tenth of a kernel of water around the sample point there is no
-            // meaningful velocity to take over: the buffer then stands still.
-            if (sumVW > 0.1) v[0] = sumUW / sumVW;
-            f.v[i] = v;
-            const double depth = std::max(0.0, b.level - f.x[i][1]);
-            f.p[i] = eos.rho0 * gMag * depth;
+            xs[0] = b.xAt(samplingDistance(sys.h));
+            f.v[i] = Vec<D>::Zero();
+            f.v[i][0] = waterVelocityX(sys, kernel, xs);
+            f.p[i] = eos.rho0 * gMag * std::max(0.0, b.level - f.x[i][1]);
             f.rho[i] = eos.density(f.p[i]);
             break;
         }
     }
 }
 
-// After a step: buffer particles that crossed into the domain become fluid (inlet: a copy is put
-// one buffer depth behind), fluid that crossed an outlet plane joins its buffer, and particles
-// that left a buffer's far end or the domain box are removed. Crossings are counted as volume.
+// The walls are lattices of dummy particles: the solid is the union of their cells of side dp.
+// A water particle inside one has gone through the wall's surface.
 template<int D>
-void exchangeWithBuffers(System<D>& sys)
+bool insideWall(const System<D>& sys, const Vec<D>& x)
+{
+    bool inside = false;
+    const double half = 0.5 * sys.dp * (1.0 - 1e-9);
+    sys.wallCells.forEachCandidate(x, [&](int w) {
+        if (((x - sys.wall.x[w]).cwiseAbs().array() < half).all()) inside = true;
+    });
+    return inside;
+}
+
+// After a step: the exchanges of OpenBoundary.H, and the removal of water that left the domain
+// box or got into a wall (counted: a particle in a wall is a failure of the wall model that the
+// log reports).
+template<int D, class Kernel>
+void exchangeWithBuffers(System<D>& sys, const Kernel&)
 {
     auto& f = sys.fluid;
     const double rho0 = sys.constants.eos.rho0;
+    auto& k = sys.counters;
+    // volume counted positive in the flow direction: into the domain at inlets, out at outlets
+    auto count = [&](const OpenBoundary& b, double volumeIntoDomain) {
+        if (b.kind == Kind::inlet)
+            k.volumeIn += volumeIntoDomain;
+        else
+            k.volumeOut -= volumeIntoDomain;
+    };
+
     const std::size_t n = f.size();
     std::vector<char> remove(n, 0);
-
     for (std::size_t i = 0; i < n; ++i)
     {
         const double volume = f.mass[i] / rho0;
         for (const OpenBoundary& b : sys.boundaries)
         {
-            const double s = b.s(f.x[i][0]);
-            if (b.kind == Kind::inlet)
+            if (!b.claims(f.x[i][0]) || (f.kind[i] != Kind::fluid && f.kind[i] != b.kind)) continue;
+            const double d = b.intoDomain(f.x[i][0]);
+            if (f.kind[i] == Kind::fluid && d < 0.0)
             {
-                if (f.kind[i] == Kind::inlet && b.claims(f.x[i][0]))
-                {
-                    if (s >= 0.0) // entered the domain
-                    {
-                        f.kind[i] = Kind::fluid;
-                        sys.counters.volumeIn += volume;
-                        Vec<D> xNew = f.x[i];
-                        xNew[0] -= b.direction * b.depth();
-                        f.add(xNew, f.v[i], f.rho[i], f.p[i], f.mass[i], Kind::inlet, sys.nextId++);
-                    }
-                    else if (s < -b.depth()) // drawn backwards out of the buffer: wrap around
-                        f.x[i][0] += b.direction * b.depth();
-                }
-                else if (f.kind[i] == Kind::fluid && s < 0.0 && b.claims(f.x[i][0]))
-                {
+                count(b, -volume);
+                if (b.kind == Kind::inlet) // flowed back into the reservoir
                     remove[i] = 1;
-                    sys.counters.volumeIn -= volume;
-                    ++sys.counters.removedAtInlet;
+                else // on its way out through the outlet's buffer
+                    f.kind[i] = b.kind;
+            }
+            else if (f.kind[i] == b.kind && d >= 0.0)
+            {
+                f.kind[i] = Kind::fluid;
+                count(b, volume);
+                ++k.emitted;
+                if (f.x[i][1] < std::min(b.level, b.top))
+                {
+                    Vec<D> copy = f.x[i];
+                    copy[0] = b.xAt(d - b.depth());
+                    f.add(copy, f.v[i], f.rho[i], f.p[i], f.mass[i], b.kind, sys.nextId++);
                 }
             }
-            else if (b.claims(f.x[i][0]))
+            else if (f.kind[i] == b.kind && d < -b.depth())
             {
-                if (f.kind[i] == Kind::fluid && s >= 0.0)
-                {
-                    f.kind[i] = Kind::outlet;
-                    sys.counters.volumeOut += volume;
-                }
-                else if (f.kind[i] == Kind::outlet && s < 0.0)
-                {
-                    // water flowing back into the domain: the buffer refills one depth downstream
-                    // so that it keeps holding the level (as the inlet does)
-                    f.kind[i] = Kind::fluid;
-                    sys.counters.volumeOut -= volume;
-                    if (f.x[i][1] < b.level)
-                    {
-                        Vec<D> xNew = f.x[i];
-                        xNew[0] += b.direction * b.depth();
-                        f.add(xNew, f.v[i], f.rho[i], f.p[i], f.mass[i], Kind::outlet, sys.nextId++);
-                    }
-                }
-                else if (f.kind[i] == Kind::outlet && s >= b.depth())
+                if (b.kind == Kind::inlet) // drawn backwards: the lattice wraps round
+                    f.x[i][0] = b.xAt(d + b.depth());
+                else
                 {
                     remove[i] = 1;
-                    ++sys.counters.removedAtOutlet;
+                    ++k.removed;
                 }
             }
+            break;
         }
-        if (remove[i]) continue;
-        for (int d = 0; d < D; ++d)
-            if (!(f.x[i][d] >= sys.domainMin[d] && f.x[i][d] <= sys.domainMax[d])) remove[i] = 1;
-        if (remove[i]) ++sys.counters.lost;
+        if (remove[i] || f.kind[i] != Kind::fluid) continue;
+        for (int dim = 0; dim < D; ++dim)
+            if (!(f.x[i][dim] >= sys.domainMin[dim] && f.x[i][dim] <= sys.domainMax[dim])) remove[i] = 1;
+        if (remove[i])
+            ++k.lost;
+        else if (insideWall(sys, f.x[i]))
+        {
+            remove[i] = 1;
+            ++k.intoWalls;
+        }
     }
     remove.resize(f.size(), 0); // the buffer copies appended above are kept
     f.removeIf([&](std::size_t i) { return remove[i] != 0; });

@@ -10,18 +10,19 @@ using namespace seep::test;
 
 namespace {
 
-// Mean over t in [1.5, 3] s of the discharge through the three sections inside the soil.
+// Mean over t in [2, 6] s of the discharge through the three sections inside the soil.
 double measuredDischarge(const CaseRun& c)
 {
     const auto q = CaseRun::readTable(c.dir() / "postProcessing/discharge/0/sectionFlow.dat");
-    return (CaseRun::mean(q, 1, 1.5, 3.0) + CaseRun::mean(q, 2, 1.5, 3.0) + CaseRun::mean(q, 3, 1.5, 3.0)) / 3.0;
+    return (CaseRun::mean(q, 1, 2.0, 6.0) + CaseRun::mean(q, 2, 2.0, 6.0) + CaseRun::mean(q, 3, 2.0, 6.0)) / 3.0;
 }
 
-// Tolerance 4 %: the water is compressible (density varies by rho g (H1 - H2)/(rho0 c0^2)
-// = 1.2 % along the column at c0 = 20 m/s), the open boundaries lose part of the head across
-// their interface (1.6 % measured, see OpenBoundaryState.H), and the 1.5 s mean of the sampled
-// section flux carries about 1.2 % of noise.
-constexpr double tolerance = 0.04;
+// Tolerance 5 %: the water is compressible (density varies by rho g (H1 - H2)/(rho0 c0^2)
+// = 1.2 % along the column at c0 = 20 m/s), the buffers lose part of the head across their
+// interface (1.6 to 3 % measured, see OpenBoundaryState.H), and the sampled section flux
+// fluctuates by about 4 % from one 1 s mean to the next, so by about 2 % over 4 s.
+// Measured on 2026-12-13: Ergun -3.3 %, Darcy 0.0 %.
+constexpr double tolerance = 0.05;
 constexpr double rho = 1000.0, g = 9.81, i = 0.25, height = 1.0;
 
 } // namespace

@@ -57,5 +57,5 @@ TEST(HydrostaticTank, PressureAndRest)
     double kBefore = 0.0;
     for (const char* t : {"1", "2", "3", "4"}) kBefore = std::max(kBefore, kinetic(t));
     EXPECT_LE(kinetic("5"), kBefore);
-    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0"), std::string::npos);
+    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);
 }

@@ -48,8 +48,8 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
               << "deltaT = " << std::setprecision(6) << dt << "  limited by " << limit << '\n'
               << "Particles: fluid " << c.fluid << "  inlet " << c.inlet << "  outlet " << c.outlet << "  wall "
               << sys.wall.size() << "  soil " << sys.soil.size() << "\n"
-              << "Removed: at outlet " << k.removedAtOutlet << "  back through inlet " << k.removedAtInlet
-              << "  left the domain " << k.lost << '\n'
+              << "Buffers: particles released " << k.emitted << "  removed at the far end " << k.removed
+              << "  left the domain " << k.lost << "  into walls " << k.intoWalls << '\n'
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"
               << std::defaultfloat << std::setprecision(6);

@@ -47,11 +47,7 @@ SolverCase::SolverCase(const fs::path& dir) : caseDir(dir)
     step = state.step;
     lastDeltaT = state.deltaT;
     if (state.nextId > sys.nextId) sys.nextId = state.nextId;
-    sys.counters.volumeIn = state.volumeIn;
-    sys.counters.volumeOut = state.volumeOut;
-    sys.counters.removedAtInlet = state.removedAtInlet;
-    sys.counters.removedAtOutlet = state.removedAtOutlet;
-    sys.counters.lost = state.lost;
+    sys.counters = state.counters;
 
     rates = makeRateEvaluator(settings.schemes, sys);
     sys.setUpCellLists(rates->support());
@@ -100,11 +96,7 @@ void SolverCase::writeTime()
     s.step = step;
     s.deltaT = lastDeltaT;
     s.nextId = sys.nextId;
-    s.volumeIn = sys.counters.volumeIn;
-    s.volumeOut = sys.counters.volumeOut;
-    s.removedAtInlet = sys.counters.removedAtInlet;
-    s.removedAtOutlet = sys.counters.removedAtOutlet;
-    s.lost = sys.counters.lost;
+    s.counters = sys.counters;
     writeSolverState(dir / "uniform", name, s);
     writeVtk();
 
