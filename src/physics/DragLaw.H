@@ -30,10 +30,6 @@ struct DragCoefficients
 {
     double linear = 0.0;    // mu / k
     double quadratic = 0.0; // beta (zero for the Darcy law)
-
-    // Acceleration magnitude factor for a particle of density rho moving at speed |q|:
-    // a_drag = -S * rate(rho, |q|) * q
-    double rate(double rho, double speed) const { return linear / rho + quadratic * speed; }
 };
 
 // Darcy velocity magnitude that balances a driving force per unit volume f = rho g i

@@ -9,8 +9,8 @@
 //    copy takes its place one buffer depth further back, so the reservoir stays full;
 //  - water that crossed an outlet plane joins the outlet's buffer on its way out (counted out),
 //    and the outlet's buffer particles that leave its far end are removed;
-//  - water that flowed back across an inlet plane is removed (counted out), and inlet buffer
-//    particles drawn back beyond the far end wrap round to the front of their row.
+//  - water that flowed back across an inlet plane is removed (counted out); the buffer of an
+//    open inlet never moves backwards (OpenBoundaryState.H), that of a lidded one wraps round.
 // So each inlet row stays a regular lattice whose copies land exactly one depth behind.
 // Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
 // -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
@@ -18,9 +18,6 @@
 #pragma once
 
 #include "Particles.H"
-
-#include <algorithm>
-#include <cmath>
 
 #include <string>
 
@@ -52,9 +49,6 @@ struct OpenBoundary
         const double d = intoDomain(x);
         return d >= -depth() - 2.0 * dp && d < 2.0 * dp;
     }
-    // Heights of the buffer rows: base + (j + 1/2) dp below min(level, top).
-    int rows() const { return int(std::lround((std::min(level, top) - base) / dp)); }
-    double rowHeight(int j) const { return base + (double(j) + 0.5) * dp; }
 };
 
 // Net volume (per unit width in 2-D) that crossed the boundaries, from the particles emitted and

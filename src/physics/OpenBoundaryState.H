@@ -55,7 +55,16 @@ void imposeBufferState(System<D>& sys, const Kernel& kernel)
             Vec<D> xs = f.x[i];
             xs[0] = b.xAt(samplingDistance(sys.h));
             f.v[i] = Vec<D>::Zero();
-            f.v[i][0] = waterVelocityX(sys, kernel, xs);
+            const double u = waterVelocityX(sys, kernel, xs);
+            // An inlet's open reservoir only gives water: copying a backward velocity as well let
+            // the buffer and the water in front of it retreat together with the free surface, a
+            // sloshing mode nothing restores (in the Darcy dam at dp = 0.5 m: discharge -4.5 %,
+            // inflow 1.36 against outflow 1.03, 103 particles pushed into the base; with the
+            // clamp -1.5 %, 1.00 against 1.00, none). Under a lid (top below the level) there is
+            // no free surface to slosh, and the clamp would only rectify the acoustic oscillation
+            // of the water column (soil column: -10 % of discharge), so it is not applied there.
+            const bool openReservoir = b.kind == Kind::inlet && b.top >= b.level;
+            f.v[i][0] = openReservoir ? b.direction * std::max(0.0, b.direction * u) : u;
             f.p[i] = eos.rho0 * gMag * std::max(0.0, b.level - f.x[i][1]);
             f.rho[i] = eos.density(f.p[i]);
             break;
@@ -124,7 +133,7 @@ void exchangeWithBuffers(System<D>& sys, const Kernel&)
             }
             else if (f.kind[i] == b.kind && d < -b.depth())
             {
-                if (b.kind == Kind::inlet) // drawn backwards: the lattice wraps round
+                if (b.kind == Kind::inlet) // a lidded inlet drawn backwards: the lattice wraps round
                     f.x[i][0] = b.xAt(d + b.depth());
                 else
                 {

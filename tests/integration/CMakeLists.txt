@@ -12,3 +12,4 @@ endfunction()
 
 seep_case_test(tankTest)
 seep_case_test(soilColumnTest)
+seep_case_test(darcyDamTest)

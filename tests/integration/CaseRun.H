@@ -40,10 +40,13 @@ public:
         out << '\n' << text << '\n';
     }
 
-    // Runs an application on the case; returns its exit code. Output goes to log.<app>.
+    // Runs an application on the case; returns its exit code. Output goes to log.<app>. One
+    // OpenMP thread: ctest runs two tests at once on two cores, and libgomp's spinning threads
+    // slowed each run tenfold when four shared them.
     int run(const std::string& app) const
     {
-        const std::string cmd = std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " + dir_.string() + " > " +
+        const std::string cmd = "OMP_NUM_THREADS=1 " + std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " +
+                                dir_.string() + " > " +
                                 (dir_ / ("log." + app)).string() + " 2>&1";
         const int status = std::system(cmd.c_str());
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
