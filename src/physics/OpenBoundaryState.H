@@ -88,8 +88,8 @@ bool insideWall(const System<D>& sys, const Vec<D>& x)
 // After a step: the exchanges of OpenBoundary.H, and the removal of water that left the domain
 // box or got into a wall (counted: a particle in a wall is a failure of the wall model that the
 // log reports).
-template<int D, class Kernel>
-void exchangeWithBuffers(System<D>& sys, const Kernel&)
+template<int D>
+void exchangeWithBuffers(System<D>& sys)
 {
     auto& f = sys.fluid;
     const double rho0 = sys.constants.eos.rho0;

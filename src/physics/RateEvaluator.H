@@ -20,8 +20,6 @@ class RateEvaluator
 public:
     virtual ~RateEvaluator() = default;
     virtual void evaluate(System<D>& sys) const = 0;
-    // After a step: water in and out through the inlets and outlets (OpenBoundaryState.H).
-    virtual void exchange(System<D>& sys) const = 0;
     // The kernel, for post-processing (probes, free surface).
     virtual double W(double r) const = 0;
     virtual double support() const = 0;
@@ -49,7 +47,6 @@ public:
             addDrag(sys);
         }
     }
-    void exchange(System<D>& sys) const override { exchangeWithBuffers(sys, forces_.kernel); }
     double W(double r) const override { return forces_.kernel.W(r); }
     double support() const override { return forces_.kernel.support(); }
 

@@ -49,7 +49,7 @@ int run(const Arguments& args)
         SymplecticIntegrator<2>::predict(sys, choice.dt);
         c.rates->evaluate(sys);
         SymplecticIntegrator<2>::correct(sys, choice.dt);
-        c.rates->exchange(sys);
+        exchangeWithBuffers(sys);
 
         c.time = writeNow ? nextWrite : c.time + choice.dt;
         c.lastDeltaT = choice.dt;
