@@ -1,2 +1,3 @@
 add_subdirectory(solvers/seepSphFoam)
+add_subdirectory(solvers/seepPotentialFoam)
 add_subdirectory(utilities/blockParticles)

@@ -1,5 +1,7 @@
 #include "Arguments.H"
 
+#include "Dictionary.H"
+
 #include <boost/program_options.hpp>
 
 #include <chrono>
@@ -64,6 +66,29 @@ void printBanner(const std::string& application, const Arguments& args)
               << "Host   : " << host << '\n'
               << "Case   : " << std::filesystem::absolute(args.caseDir).lexically_normal().string() << '\n'
               << '\n';
+}
+
+int runApplicationMain(int argc, char** argv, const std::string& application, const std::string& purpose,
+                       const std::function<int(const Arguments&)>& body, const std::string& afterError)
+{
+    const std::string tail = afterError.empty() ? "\n" : "\n" + afterError + "\n";
+    try
+    {
+        const auto args = parseArguments(argc, argv, application, purpose);
+        if (!args) return 0;
+        printBanner(application, *args);
+        return body(*args);
+    }
+    catch (const InputError& e)
+    {
+        std::cerr << "\n--> seepSph FATAL ERROR in input:\n    " << e.what() << "\n" << tail;
+        return 1;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "\n--> seepSph FATAL ERROR:\n    " << e.what() << "\n" << tail;
+        return 1;
+    }
 }
 
 } // namespace seep

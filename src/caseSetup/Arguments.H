@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -19,5 +20,11 @@ std::optional<Arguments> parseArguments(int argc, char** argv, const std::string
 
 // OpenFOAM-style banner: application, case, host, date.
 void printBanner(const std::string& application, const Arguments& args);
+
+// The main() of every application: parses the command line, prints the banner, runs `body` and
+// turns an exception into one FATAL ERROR message on stderr (then `afterError`, e.g. "Nothing was
+// written.") and exit status 1. Returns body's status, 0 after -help.
+int runApplicationMain(int argc, char** argv, const std::string& application, const std::string& purpose,
+                       const std::function<int(const Arguments&)>& body, const std::string& afterError = "");
 
 } // namespace seep

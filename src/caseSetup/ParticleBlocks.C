@@ -82,6 +82,14 @@ int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.
 
 } // namespace
 
+std::vector<SoilBlock> readSoilBlocks(const Dictionary& d)
+{
+    std::vector<SoilBlock> soil;
+    for (const auto& [name, b] : d.getDictList("blocks"))
+        if (b.getWord("type", blockTypes) == "soil") soil.push_back({name, b.get<std::string>("zone"), readBox(b)});
+    return soil;
+}
+
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings)
 {
     d.checkKeywords({"dp", "blocks", "domain"});

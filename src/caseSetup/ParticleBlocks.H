@@ -18,6 +18,7 @@
 
 #include <array>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace seep {
@@ -34,6 +35,15 @@ struct ParticleBlocks
     bool hasDomain = false;
     Box2 domain;
 };
+
+struct SoilBlock
+{
+    std::string name, zone;
+    Box2 box;
+};
+
+// The soil blocks, in file order (seepPotentialFoam's geometry).
+std::vector<SoilBlock> readSoilBlocks(const Dictionary& d);
 
 // Reads the dictionary and the open boundaries (the solver needs these).
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings);

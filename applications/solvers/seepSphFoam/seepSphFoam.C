@@ -69,28 +69,19 @@ int run(const Arguments& args)
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        const auto args = parseArguments(argc, argv, "seepSphFoam",
-                                         "Transient free-surface seepage through fixed saturated soil with SPH.\n"
-                                         "Reads system/, constant/ and the start time directory of the case.");
-        if (!args) return 0;
-        printBanner("seepSphFoam", *args);
-        return run(*args);
-    }
-    catch (const InputError& e)
-    {
-        std::cerr << "\n--> seepSph FATAL ERROR in input:\n    " << e.what() << "\n\n";
-        return 1;
-    }
-    catch (const DivergenceError& e)
-    {
-        std::cerr << "\n--> seepSph FATAL ERROR: the solution diverged:\n    " << e.what() << "\n\n";
-        return 2;
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "\n--> seepSph FATAL ERROR:\n    " << e.what() << "\n\n";
-        return 1;
-    }
+    return runApplicationMain(argc, argv, "seepSphFoam",
+                              "Transient free-surface seepage through fixed saturated soil with SPH.\n"
+                              "Reads system/, constant/ and the start time directory of the case.",
+                              [](const Arguments& args) {
+                                  try
+                                  {
+                                      return run(args);
+                                  }
+                                  catch (const DivergenceError& e)
+                                  {
+                                      std::cerr << "\n--> seepSph FATAL ERROR: the solution diverged:\n    "
+                                                << e.what() << "\n\n";
+                                      return 2;
+                                  }
+                              });
 }

@@ -14,39 +14,27 @@ using namespace seep;
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        const auto args = parseArguments(argc, argv, "blockParticles",
-                                         "Builds the particles of the geometry blocks in system/blockParticlesDict\n"
-                                         "and writes them to the time directory 0/.");
-        if (!args) return 0;
-        printBanner("blockParticles", *args);
-        const auto& dir = args->caseDir;
+    return runApplicationMain(
+        argc, argv, "blockParticles",
+        "Builds the particles of the geometry blocks in system/blockParticlesDict\n"
+        "and writes them to the time directory 0/.",
+        [](const Arguments& args) {
+            const auto& dir = args.caseDir;
+            // everything is read and generated before anything is written
+            const CaseSettings settings = readCaseSettings(dir);
+            const Dictionary blocks = Dictionary::readFile(dir / "system/blockParticlesDict");
+            const ParticleTable table = generateParticles(blocks, settings);
 
-        // everything is read and generated before anything is written
-        const CaseSettings settings = readCaseSettings(dir);
-        const Dictionary blocks = Dictionary::readFile(dir / "system/blockParticlesDict");
-        const ParticleTable table = generateParticles(blocks, settings);
+            writeParticleTable(dir / "0", "0", table, 17);
 
-        writeParticleTable(dir / "0", "0", table, 17);
-
-        std::map<long, long> count;
-        for (long t : table.type) ++count[t];
-        const char* names[] = {"fluid", "wall", "soil", "inlet", "outlet"};
-        std::cout << "Particles written to " << (dir / "0").string() << " with dp = "
-                  << readParticleBlocks(blocks, settings).dp << " m:\n";
-        for (int t = 0; t < 5; ++t) std::cout << "    " << names[t] << ' ' << count[t] << '\n';
-        std::cout << "    total " << table.size() << "\n\nEnd\n";
-        return 0;
-    }
-    catch (const InputError& e)
-    {
-        std::cerr << "\n--> seepSph FATAL ERROR in input:\n    " << e.what() << "\n\nNothing was written.\n";
-        return 1;
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "\n--> seepSph FATAL ERROR:\n    " << e.what() << "\n\nNothing was written.\n";
-        return 1;
-    }
+            std::map<long, long> count;
+            for (long t : table.type) ++count[t];
+            const char* names[] = {"fluid", "wall", "soil", "inlet", "outlet"};
+            std::cout << "Particles written to " << (dir / "0").string() << " with dp = "
+                      << readParticleBlocks(blocks, settings).dp << " m:\n";
+            for (int t = 0; t < 5; ++t) std::cout << "    " << names[t] << ' ' << count[t] << '\n';
+            std::cout << "    total " << table.size() << "\n\nEnd\n";
+            return 0;
+        },
+        "Nothing was written.");
 }

@@ -1,0 +1,87 @@
+#include "SeepageCase.H"
+
+#include "CaseSettings.H"
+#include "Dictionary.H"
+#include "ParticleBlocks.H"
+
+#include <cmath>
+
+namespace seep {
+
+SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
+{
+    const CaseSettings settings = readCaseSettings(caseDir);
+    const Dictionary blocks = Dictionary::readFile(caseDir / "system/blockParticlesDict");
+    const ParticleBlocks pb = readParticleBlocks(blocks, settings);
+    const std::vector<SoilBlock> soil = readSoilBlocks(blocks);
+    SeepageCase c;
+
+    if (soil.size() != 1)
+        blocks.fail("blocks", "seepPotentialFoam solves one rectangular soil block between an inlet and an "
+                              "outlet; this case has " + std::to_string(soil.size()) + " soil blocks");
+    const SoilBlock& dam = soil.front();
+    const OpenBoundary* inlet = nullptr;
+    const OpenBoundary* outlet = nullptr;
+    for (const OpenBoundary& o : pb.boundaries) (o.kind == Kind::inlet ? inlet : outlet) = &o;
+    if (!inlet || !outlet)
+        blocks.fail("blocks", "seepPotentialFoam needs an inlet (the upstream level) and an outlet (the "
+                              "tail water level)");
+    if (inlet->direction != 1.0 || !(inlet->plane <= dam.box.lower[0]) || !(outlet->plane >= dam.box.upper[0]))
+        blocks.fail("blocks", "seepPotentialFoam needs the inlet upstream (left) of soil block '" + dam.name +
+                              "' and the outlet downstream (right), flowing in +x");
+    // errors about a level point at that block's `level` entry
+    auto failLevel = [&](const OpenBoundary& o, const std::string& message) {
+        for (const auto& [name, b] : blocks.getDictList("blocks"))
+            if (name == o.name) b.fail("level", message);
+        blocks.fail("blocks", message);
+    };
+    c.x0 = dam.box.lower[0];
+    c.y0 = dam.box.lower[1];
+    c.top = dam.box.upper[1] - c.y0;
+    c.zoneName = dam.zone;
+    SeepageProblem& p = c.problem;
+    p.L = dam.box.upper[0] - dam.box.lower[0];
+    p.H1 = inlet->level - c.y0;
+    p.H2 = std::max(0.0, outlet->level - c.y0);
+    if (!(p.L > 0.0)) blocks.fail("blocks", "soil block '" + dam.name + "' has no width");
+    if (!(p.H1 > p.H2))
+        failLevel(*inlet, "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
+                              ") for water to seep through the dam");
+    if (p.H1 > c.top + 1e-9 * c.top)
+        failLevel(*inlet, "the inlet level overtops soil block '" + dam.name + "' (top at y = " +
+                              std::to_string(dam.box.upper[1]) + "): seepPotentialFoam solves seepage, not overflow");
+
+    const SoilZone* zone = settings.zone(dam.zone);
+    if (!zone) blocks.fail("blocks", "soil zone '" + dam.zone + "' is not defined in constant/porousProperties");
+    const double g = settings.g.norm(), nu = settings.constants.mu / settings.constants.eos.rho0;
+    p.law.K = g / (nu / zone->permeability); // K = k g / nu
+    p.law.b = zone->drag.quadratic / g;      // i = q/K + (beta/g)|q| q: shared/notes/model.md section 2
+    c.lawName = zone->law == DragLawType::darcy ? "Darcy" : "Ergun";
+
+    const auto controlsFile = caseDir / "system/seepPotentialDict";
+    if (std::filesystem::exists(controlsFile))
+    {
+        const Dictionary d = Dictionary::readFile(controlsFile);
+        d.checkKeywords({"cells", "method", "tolerance", "maxIterations"});
+        if (d.found("cells"))
+        {
+            const auto cells = d.getNumbers("cells", 2);
+            c.nx = int(cells[0]);
+            c.ny = int(cells[1]);
+            if (cells[0] != c.nx || cells[1] != c.ny || c.nx < 4 || c.ny < 4)
+                d.fail("cells", "cells takes two whole numbers of at least 4: cells (nx ny);");
+        }
+        c.method = d.getWordOrDefault("method", {"trialSurface", "Baiocchi"}, "trialSurface");
+        c.iteration.tolerance = d.getOrDefault<double>("tolerance", c.iteration.tolerance);
+        if (!(c.iteration.tolerance > 0.0 && c.iteration.tolerance < 1e-2))
+            d.fail("tolerance", "tolerance is a small positive number (relative to H1), e.g. 1e-8");
+        c.iteration.maxIterations = d.getOrDefault<int>("maxIterations", c.iteration.maxIterations);
+        if (c.iteration.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
+        if (c.method == "Baiocchi" && !p.law.linear())
+            d.fail("method", "Baiocchi's transformation holds for the Darcy law only; zone '" + dam.zone +
+                                 "' uses the Ergun law (use trialSurface)");
+    }
+    return c;
+}
+
+} // namespace seep

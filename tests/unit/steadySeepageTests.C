@@ -1,0 +1,135 @@
+// The steady free-surface seepage solvers behind seepPotentialFoam (src/steadySeepage).
+#include "BaiocchiSolver.H"
+#include "MappedFreeSurfaceSolver.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace seep;
+
+namespace {
+
+// The paper's dam (shared/notes/model.md section 3) with the Darcy law K = 0.1 m/s.
+SeepageProblem darcyDam()
+{
+    SeepageProblem p;
+    p.L = 5.0;
+    p.H1 = 10.0;
+    p.H2 = 2.0;
+    p.law.K = 0.1;
+    return p;
+}
+
+double rmsSurfaceDifference(const SteadySolution& a, const SteadySolution& b, double L)
+{
+    double sum = 0.0;
+    const int n = 200;
+    for (int k = 0; k < n; ++k)
+    {
+        const double x = (k + 0.5) * L / n;
+        const double d = a.surfaceAt(x) - b.surfaceAt(x);
+        sum += d * d;
+    }
+    return std::sqrt(sum / n);
+}
+
+} // namespace
+
+TEST(SeepageLaw, ConductivitySolvesTheErgunRelation)
+{
+    const SeepageLaw law{3.27, 71.36};
+    for (double i : {1e-6, 0.01, 0.3, 1.0, 5.0})
+    {
+        const double q = law.conductivity(i) * i;
+        EXPECT_NEAR(q / law.K + law.b * q * q, i, 1e-12 * i);
+    }
+    const SeepageLaw darcy{0.1, 0.0};
+    EXPECT_EQ(darcy.conductivity(7.0), 0.1);
+}
+
+// Charny's formula is exact for the discharge of the Darcy dam; the issue asks 0.5 %.
+TEST(Baiocchi, DischargeIsCharnys)
+{
+    const SeepageProblem p = darcyDam();
+    const SteadySolution s = solveBaiocchi(p, 40, 80);
+    EXPECT_NEAR(s.discharge / p.charnyDischarge(), 1.0, 0.005);
+    EXPECT_LT(s.dischargeSpread, 0.01); // the same discharge through every section
+    EXPECT_GT(s.exitHeight, p.H2);      // a seepage face above the tail water
+    EXPECT_LT(s.exitHeight, p.H1);
+}
+
+TEST(TrialSurface, DarcyDischargeIsCharnys)
+{
+    const SeepageProblem p = darcyDam();
+    const SteadySolution s = solveMappedFreeSurface(p, 40, 80, {});
+    EXPECT_NEAR(s.discharge / p.charnyDischarge(), 1.0, 0.005);
+    EXPECT_LT(s.dischargeSpread, 0.01);
+    // hydrostatic at the upstream face, zero pressure on the seepage face
+    EXPECT_NEAR(s.pressureHeadAt(0.0, 4.0), 6.0, 1e-12);
+    EXPECT_NEAR(s.pressureHeadAt(p.L, 0.5 * (p.H2 + s.exitHeight)), 0.0, 1e-12);
+}
+
+// Two independent methods: Baiocchi's variational inequality (contact set accurate to a cell,
+// hy = 0.625 % of H1 on 160 rows) and the trial surface. Their surfaces must agree to within that.
+TEST(TrialSurface, AgreesWithBaiocchi)
+{
+    const SeepageProblem p = darcyDam();
+    const SteadySolution trial = solveMappedFreeSurface(p, 40, 80, {});
+    const SteadySolution vi = solveBaiocchi(p, 80, 160);
+    EXPECT_LT(rmsSurfaceDifference(trial, vi, p.L), 0.01 * p.H1);
+    EXPECT_NEAR(trial.exitHeight, vi.exitHeight, 0.02 * p.H1);
+}
+
+// Grid convergence: the surface converges at second order away from the exit point, the exit
+// point itself (a corner singularity) more slowly but monotonically.
+TEST(TrialSurface, ConvergesUnderRefinement)
+{
+    const SeepageProblem p = darcyDam();
+    const SteadySolution s10 = solveMappedFreeSurface(p, 10, 20, {});
+    const SteadySolution s20 = solveMappedFreeSurface(p, 20, 40, {});
+    const SteadySolution s40 = solveMappedFreeSurface(p, 40, 80, {});
+    const double d1 = std::abs(s20.surfaceAt(2.5) - s10.surfaceAt(2.5));
+    const double d2 = std::abs(s40.surfaceAt(2.5) - s20.surfaceAt(2.5));
+    EXPECT_LT(d2, 0.5 * d1);
+    const double e1 = s20.exitHeight - s10.exitHeight, e2 = s40.exitHeight - s20.exitHeight;
+    EXPECT_GT(e1, 0.0);
+    EXPECT_GT(e2, 0.0);
+    EXPECT_LT(e2, e1);
+}
+
+// A purely quadratic law (K -> infinity) has a similarity: b -> 4b halves every velocity and leaves
+// the head field alone. Tests the Picard iteration without needing a reference solution.
+TEST(TrialSurface, QuadraticLawSimilarity)
+{
+    SeepageProblem p = darcyDam();
+    p.law.K = 1e9;
+    p.law.b = 70.0;
+    const SteadySolution a = solveMappedFreeSurface(p, 20, 40, {});
+    p.law.b = 280.0;
+    const SteadySolution b = solveMappedFreeSurface(p, 20, 40, {});
+    EXPECT_NEAR(a.discharge / b.discharge, 2.0, 1e-5);
+    EXPECT_NEAR(a.exitHeight, b.exitHeight, 1e-6 * p.H1);
+    EXPECT_NEAR(a.surfaceAt(2.5), b.surfaceAt(2.5), 1e-6 * p.H1);
+}
+
+// The paper's Ergun dam: the quadratic drag lowers the discharge far below the Darcy value at the
+// same K (3.27 m/s would pass 31 m2/s) and raises the seepage face.
+TEST(TrialSurface, ErgunDam)
+{
+    SeepageProblem p = darcyDam();
+    p.law = SeepageLaw{3.27, 700.0 / 9.81};
+    const SteadySolution s = solveMappedFreeSurface(p, 20, 40, {});
+    EXPECT_LT(s.dischargeSpread, 0.01);
+    EXPECT_GT(s.discharge, 0.9);
+    EXPECT_LT(s.discharge, 1.1);
+    SeepageProblem d = darcyDam();
+    EXPECT_GT(s.exitHeight, solveMappedFreeSurface(d, 20, 40, {}).exitHeight);
+}
+
+TEST(Baiocchi, RefusesANonlinearLaw)
+{
+    SeepageProblem p = darcyDam();
+    p.law.b = 1.0;
+    EXPECT_THROW(solveBaiocchi(p, 10, 20), std::invalid_argument);
+}
