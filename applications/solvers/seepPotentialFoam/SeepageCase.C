@@ -53,7 +53,9 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
 
     const SoilZone* zone = settings.zone(dam.zone);
     if (!zone) blocks.fail("blocks", "soil zone '" + dam.zone + "' is not defined in constant/porousProperties");
-    const double g = settings.g.norm(), nu = settings.constants.mu / settings.constants.eos.rho0;
+    c.rho0 = settings.constants.eos.rho0;
+    c.g = settings.g.norm();
+    const double g = c.g, nu = settings.constants.mu / settings.constants.eos.rho0;
     p.law.K = g / (nu / zone->permeability); // K = k g / nu
     p.law.b = zone->drag.quadratic / g;      // i = q/K + (beta/g)|q| q: shared/notes/model.md section 2
     c.lawName = zone->law == DragLawType::darcy ? "Darcy" : "Ergun";

@@ -4,7 +4,6 @@
 // the answer for a user who needs only the steady state, and the reference for the SPH run.
 #include "Arguments.H"
 #include "BaiocchiSolver.H"
-#include "CaseSettings.H"
 #include "Dictionary.H"
 #include "MappedFreeSurfaceSolver.H"
 #include "SeepageCase.H"
@@ -20,7 +19,6 @@ namespace {
 int run(const Arguments& args)
 {
     const SeepageCase c = readSeepageCase(args.caseDir);
-    const CaseSettings settings = readCaseSettings(args.caseDir);
     const SeepageProblem& p = c.problem;
     std::cout << "Soil block of zone '" << c.zoneName << "' (" << c.lawName << " law, K = " << p.law.K
               << " m/s): L = " << p.L << " m, H1 = " << p.H1 << " m, H2 = " << p.H2 << " m\n"
@@ -39,7 +37,7 @@ int run(const Arguments& args)
               << " m above the tail water)\n"
               << "Solved in " << seconds << " s (" << s.iterations << " iterations on the finest grid)\n";
     const auto dir = args.caseDir / "postProcessing/seepPotentialFoam";
-    writeSteadySolution(dir, c, s, settings.constants.eos.rho0, settings.g.norm(), seconds);
+    writeSteadySolution(dir, c, s, c.rho0, c.g, seconds);
     std::cout << "Written " << dir.string() << "/{freeSurface.xy, seepage.dat, head.vti}\n\nEnd\n";
     return 0;
 }
