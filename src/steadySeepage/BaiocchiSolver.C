@@ -146,7 +146,7 @@ SteadySolution solveBaiocchi(const SeepageProblem& pr, int nx, int ny)
         s.surfaceX.push_back(s.x(i));
         s.surfaceY.push_back(columnSurface(s, i));
     }
-    s.exitHeight = exitPointFromColumns(s, pr);
+    s.exitHeight = extrapolateExitPoint(s.x(nx - 2), s.surfaceY[nx - 2], s.x(nx - 1), s.surfaceY[nx - 1], pr);
     s.surfaceX.push_back(L);
     s.surfaceY.push_back(s.exitHeight);
     // the dry part of the grid holds psi = 0

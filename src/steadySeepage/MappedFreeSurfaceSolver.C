@@ -70,12 +70,8 @@ public:
         A_.resize(unknowns(), unknowns());
     }
 
-    // Columns graded quadratically towards the seepage face, x = L (1 - (1 - xi)^2): the surface
-    // meets the face tangentially, s ~ s_e + b sqrt(L - x), which is smooth in xi.
-    double X(int i) const
-    {
-        return pr_.L * double(i) / nx_;
-    }
+    // evenly spaced columns, the same as the output grid's
+    double X(int i) const { return pr_.L * double(i) / nx_; }
     double Y(int i, int j) const { return s_[i] * j / ny_; }
     double head(int i, int j) const { return head_[node(i, j)]; }
     double& surface(int i) { return s_[i]; }
@@ -209,7 +205,7 @@ SteadySolution solveMappedFreeSurface(const SeepageProblem& pr, int nx, int ny, 
 
     // Inner iteration, exit point E held: the interior surface moves to zero pressure, s <- h(x, s)
     // (and the conductivity follows the head). Returns how far the settled surface, extrapolated to
-    // the face, misses E: quadratic in xi through the last three interior columns.
+    // the face with the tangential exit law (extrapolateExitPoint), misses E.
     auto settle = [&](double E) {
         mesh.surface(nx) = E;
         double change = 1.0;
@@ -228,10 +224,8 @@ SteadySolution solveMappedFreeSurface(const SeepageProblem& pr, int nx, int ny, 
         if (!(change < control.tolerance))
             throw std::runtime_error("trial free surface: the surface did not settle in " +
                                      std::to_string(control.maxIterations) + " steps");
-        SteadySolution last;
-        last.surfaceX = {mesh.X(nx - 2), mesh.X(nx - 1)};
-        last.surfaceY = {mesh.surface(nx - 2), mesh.surface(nx - 1)};
-        return exitPointFromColumns(last, pr) - E;
+        return extrapolateExitPoint(mesh.X(nx - 2), mesh.surface(nx - 2), mesh.X(nx - 1), mesh.surface(nx - 1), pr) -
+               E;
     };
 
     // Outer iteration: the exit point is where the settled surface meets the face, E = exit(E),
@@ -255,38 +249,25 @@ SteadySolution solveMappedFreeSurface(const SeepageProblem& pr, int nx, int ny, 
         throw std::runtime_error("trial free surface: the exit point did not converge");
     out.iterations = steps;
     out.residual = std::abs(g1) / H1;
-    auto X = [&](int i) { return mesh.X(i); };
     const std::vector<double>& s = mesh.surface();
-    auto at = [&](int i, int jj) { return mesh.head(i, jj); };
 
-    // sample on the rectangular grid with the elements' own (isoparametric) interpolation
+    // sample on the rectangular grid: its columns are the mesh's, the head linear between mesh nodes
     out.nx = nx;
     out.ny = ny;
     out.hx = L / nx;
     out.hy = H1 / ny;
     out.pressureHead.assign(std::size_t(nx + 1) * (ny + 1), 0.0);
-    int column = 0;
-    for (int io = 0; io <= nx; ++io)
-    {
-        const double x = out.x(io);
-        while (column < nx - 1 && X(column + 1) <= x) ++column;
-        const double t = std::clamp((x - X(column)) / (X(column + 1) - X(column)), 0.0, 1.0);
-        const double top = (1 - t) * s[column] + t * s[column + 1];
-        for (int j = 0; j <= ny; ++j)
-        {
-            const double y = out.y(j);
-            if (y > top) continue;
-            const double f = std::min(y / top * ny, double(ny));
-            const int jm = std::min(int(f), ny - 1);
-            const double z = f - jm;
-            const double hh = (1 - t) * ((1 - z) * at(column, jm) + z * at(column, jm + 1)) +
-                              t * ((1 - z) * at(column + 1, jm) + z * at(column + 1, jm + 1));
-            out.pressureHead[out.node(io, j)] = std::max(0.0, hh - y);
-        }
-    }
     for (int i = 0; i <= nx; ++i)
     {
-        out.surfaceX.push_back(X(i));
+        for (int j = 0; j <= ny && out.y(j) <= s[i]; ++j)
+        {
+            const double f = std::min(out.y(j) / s[i] * ny, double(ny));
+            const int jm = std::min(int(f), ny - 1);
+            const double z = f - jm;
+            const double h = (1 - z) * mesh.head(i, jm) + z * mesh.head(i, jm + 1);
+            out.pressureHead[out.node(i, j)] = std::max(0.0, h - out.y(j));
+        }
+        out.surfaceX.push_back(mesh.X(i));
         out.surfaceY.push_back(s[i]);
     }
     out.exitHeight = s[nx];

@@ -25,10 +25,8 @@ double SteadySolution::surfaceAt(double xp) const
     return (1 - t) * surfaceY[k - 1] + t * surfaceY[k];
 }
 
-double exitPointFromColumns(const SteadySolution& s, const SeepageProblem& problem)
+double extrapolateExitPoint(double x1, double y1, double x2, double y2, const SeepageProblem& problem)
 {
-    const std::size_t n = s.surfaceX.size();
-    const double x1 = s.surfaceX[n - 2], y1 = s.surfaceY[n - 2], x2 = s.surfaceX[n - 1], y2 = s.surfaceY[n - 1];
     const double r1 = std::sqrt(problem.L - x1), r2 = std::sqrt(problem.L - x2);
     const double b = (y1 - y2) / (r1 - r2);
     return std::clamp(y2 - b * r2, std::min(problem.H2, y2), y2);

@@ -33,10 +33,10 @@ struct SteadySolution
     double surfaceAt(double x) const;
 };
 
-// The exit point from the surface samples so far (the last two, interior columns): the free surface
-// meets a vertical seepage face tangentially, s(x) ~ s_e + b sqrt(L - x) near it (so s(x) itself
-// extrapolates badly); the result is kept between H2 and the last sample.
-double exitPointFromColumns(const SteadySolution& s, const SeepageProblem& problem);
+// The exit point from the surface heights y1, y2 of the last two interior columns x1 < x2: the free
+// surface meets a vertical seepage face tangentially, s(x) ~ s_e + b sqrt(L - x) near it (so s(x)
+// itself extrapolates badly); the result is kept between H2 and y2.
+double extrapolateExitPoint(double x1, double y1, double x2, double y2, const SeepageProblem& problem);
 
 // Fills the Darcy velocity (central differences of the head, the law's conductivity), the section
 // discharges and their mean from pressureHead; needs nx, ny, hx, hy and the surface.
