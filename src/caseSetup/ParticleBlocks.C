@@ -78,15 +78,27 @@ OpenBoundary readOpenBoundary(const std::string& name, const Dictionary& b, doub
     return o;
 }
 
+// The zone a soil block names; an unknown name is an error with the nearest defined one suggested.
+const SoilZone& soilZone(const Dictionary& b, const CaseSettings& settings)
+{
+    const std::string name = b.get<std::string>("zone");
+    if (const SoilZone* zone = settings.zone(name)) return *zone;
+    std::set<std::string> names;
+    for (const auto& z : settings.zones) names.insert(z.name);
+    const std::string near = nearestWord(name, names);
+    b.fail("zone", "soil zone '" + name + "' is not defined in constant/porousProperties" +
+                       (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+}
+
 int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.hOverDp - 1e-9)); }
 
 } // namespace
 
-std::vector<SoilBlock> readSoilBlocks(const Dictionary& d)
+std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& settings)
 {
     std::vector<SoilBlock> soil;
     for (const auto& [name, b] : d.getDictList("blocks"))
-        if (b.getWord("type", blockTypes) == "soil") soil.push_back({name, b.get<std::string>("zone"), readBox(b)});
+        if (b.getWord("type", blockTypes) == "soil") soil.push_back({name, &soilZone(b, settings), readBox(b)});
     return soil;
 }
 
@@ -153,16 +165,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
             const Box2 box = readBox(b);
             requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
             requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
-            const std::string zoneName = b.get<std::string>("zone");
-            const SoilZone* zone = settings.zone(zoneName);
-            if (!zone)
-            {
-                std::set<std::string> names;
-                for (const auto& z : settings.zones) names.insert(z.name);
-                const std::string near = nearestWord(zoneName, names);
-                b.fail("zone", "soil zone '" + zoneName + "' is not defined in constant/porousProperties" +
-                                   (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
-            }
+            const SoilZone* zone = &soilZone(b, settings);
             const long zi = long(zone - settings.zones.data());
             for (double y : lattice(box.lower[1], box.upper[1], dp))
                 for (double x : lattice(box.lower[0], box.upper[0], dp))

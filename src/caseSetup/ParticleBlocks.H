@@ -38,12 +38,13 @@ struct ParticleBlocks
 
 struct SoilBlock
 {
-    std::string name, zone;
+    std::string name;
+    const SoilZone* zone; // in the settings the blocks were read with
     Box2 box;
 };
 
-// The soil blocks, in file order (seepPotentialFoam's geometry).
-std::vector<SoilBlock> readSoilBlocks(const Dictionary& d);
+// The soil blocks, in file order (seepPotentialFoam's geometry); their zones must exist.
+std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& settings);
 
 // Reads the dictionary and the open boundaries (the solver needs these).
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings);

@@ -13,8 +13,14 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     const CaseSettings settings = readCaseSettings(caseDir);
     const Dictionary blocks = Dictionary::readFile(caseDir / "system/blockParticlesDict");
     const ParticleBlocks pb = readParticleBlocks(blocks, settings);
-    const std::vector<SoilBlock> soil = readSoilBlocks(blocks);
+    const std::vector<SoilBlock> soil = readSoilBlocks(blocks, settings);
     SeepageCase c;
+    // an error about one block points at its entry `keyword`
+    auto failIn = [&](const std::string& block, const std::string& keyword, const std::string& message) {
+        for (const auto& [name, b] : blocks.getDictList("blocks"))
+            if (name == block) b.fail(keyword, message);
+        blocks.fail("blocks", message);
+    };
 
     if (soil.size() != 1)
         blocks.fail("blocks", "seepPotentialFoam solves one rectangular soil block between an inlet and an "
@@ -22,37 +28,41 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     const SoilBlock& dam = soil.front();
     const OpenBoundary* inlet = nullptr;
     const OpenBoundary* outlet = nullptr;
-    for (const OpenBoundary& o : pb.boundaries) (o.kind == Kind::inlet ? inlet : outlet) = &o;
+    for (const OpenBoundary& o : pb.boundaries)
+    {
+        const OpenBoundary*& slot = o.kind == Kind::inlet ? inlet : outlet;
+        if (slot)
+            failIn(o.name, "type", "seepPotentialFoam takes one inlet and one outlet; '" + slot->name + "' and '" +
+                                       o.name + "' are both " + (o.kind == Kind::inlet ? "inlets" : "outlets"));
+        slot = &o;
+    }
     if (!inlet || !outlet)
         blocks.fail("blocks", "seepPotentialFoam needs an inlet (the upstream level) and an outlet (the "
                               "tail water level)");
-    if (inlet->direction != 1.0 || !(inlet->plane <= dam.box.lower[0]) || !(outlet->plane >= dam.box.upper[0]))
-        blocks.fail("blocks", "seepPotentialFoam needs the inlet upstream (left) of soil block '" + dam.name +
-                              "' and the outlet downstream (right), flowing in +x");
-    // errors about a level point at that block's `level` entry
-    auto failLevel = [&](const OpenBoundary& o, const std::string& message) {
-        for (const auto& [name, b] : blocks.getDictList("blocks"))
-            if (name == o.name) b.fail("level", message);
-        blocks.fail("blocks", message);
-    };
+    if (inlet->direction != 1.0 || outlet->direction != 1.0)
+        failIn(inlet->direction != 1.0 ? inlet->name : outlet->name, "direction",
+               "seepPotentialFoam solves flow in +x (direction 1): the inlet left of the soil block, the outlet right");
+    if (!(inlet->plane <= dam.box.lower[0]))
+        failIn(inlet->name, "plane", "the inlet must lie upstream (left) of soil block '" + dam.name + "'");
+    if (!(outlet->plane >= dam.box.upper[0]))
+        failIn(outlet->name, "plane", "the outlet must lie downstream (right) of soil block '" + dam.name + "'");
     c.x0 = dam.box.lower[0];
     c.y0 = dam.box.lower[1];
     c.top = dam.box.upper[1] - c.y0;
-    c.zoneName = dam.zone;
+    c.zoneName = dam.zone->name;
     SeepageProblem& p = c.problem;
     p.L = dam.box.upper[0] - dam.box.lower[0];
     p.H1 = inlet->level - c.y0;
     p.H2 = std::max(0.0, outlet->level - c.y0);
-    if (!(p.L > 0.0)) blocks.fail("blocks", "soil block '" + dam.name + "' has no width");
+    if (!(p.L > 0.0)) failIn(dam.name, "box", "soil block '" + dam.name + "' has no width");
     if (!(p.H1 > p.H2))
-        failLevel(*inlet, "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
+        failIn(inlet->name, "level", "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
                               ") for water to seep through the dam");
     if (p.H1 > c.top + 1e-9 * c.top)
-        failLevel(*inlet, "the inlet level overtops soil block '" + dam.name + "' (top at y = " +
+        failIn(inlet->name, "level", "the inlet level overtops soil block '" + dam.name + "' (top at y = " +
                               std::to_string(dam.box.upper[1]) + "): seepPotentialFoam solves seepage, not overflow");
 
-    const SoilZone* zone = settings.zone(dam.zone);
-    if (!zone) blocks.fail("blocks", "soil zone '" + dam.zone + "' is not defined in constant/porousProperties");
+    const SoilZone* zone = dam.zone;
     c.rho0 = settings.constants.eos.rho0;
     c.g = settings.g.norm();
     const double g = c.g, nu = settings.constants.mu / settings.constants.eos.rho0;
@@ -80,7 +90,7 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
         c.iteration.maxIterations = d.getOrDefault<int>("maxIterations", c.iteration.maxIterations);
         if (c.iteration.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
         if (c.method == "Baiocchi" && !p.law.linear())
-            d.fail("method", "Baiocchi's transformation holds for the Darcy law only; zone '" + dam.zone +
+            d.fail("method", "Baiocchi's transformation holds for the Darcy law only; zone '" + c.zoneName +
                                  "' uses the Ergun law (use trialSurface)");
     }
     return c;
