@@ -1,5 +1,7 @@
 #include "ParticleBlocks.H"
 
+#include "SteadySolutionFile.H"
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,6 +92,46 @@ const SoilZone& soilZone(const Dictionary& b, const CaseSettings& settings)
                        (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
 }
 
+// A fluid block with `surface seepPotentialFoam;`: the water of the steady seepage solution that
+// seepPotentialFoam wrote (postProcessing/seepPotentialFoam/head.vti), on the lattice of the box
+// below the steady free surface, with its pore pressure and Darcy velocity.
+void addSteadySeepageWater(ParticleTable& t, const Dictionary& b, const Box2& box, const std::filesystem::path& caseDir,
+                           const CaseSettings& settings, double dp, long& id)
+{
+    b.getWord("surface", {"seepPotentialFoam"});
+    if (b.found("level") || b.found("U"))
+        b.fail(b.found("level") ? "level" : "U",
+               "a block filled from the steady seepage solution (surface seepPotentialFoam) takes its level and U "
+               "from it: remove this entry");
+    const auto file = caseDir / "postProcessing/seepPotentialFoam/head.vti";
+    SteadySolutionFile f;
+    try
+    {
+        f = readSteadySolutionFile(file);
+    }
+    catch (const std::runtime_error& e)
+    {
+        b.fail("surface", e.what());
+    }
+    const SteadySolution& s = f.solution;
+    const double L = s.nx * s.hx, tol = 1e-9 * std::max(1.0, L);
+    if (box.lower[0] < f.x0 - tol || box.upper[0] > f.x0 + L + tol || box.lower[1] < f.y0 - tol)
+        b.fail("box", "the box must lie within the soil block that seepPotentialFoam solved (x from " +
+                          std::to_string(f.x0) + " to " + std::to_string(f.x0 + L) + ", above y = " +
+                          std::to_string(f.y0) + ")");
+    const auto& eos = settings.constants.eos;
+    const double g = settings.g.norm();
+    for (double y : lattice(box.lower[1], box.upper[1], dp))
+        for (double x : lattice(box.lower[0], box.upper[0], dp))
+        {
+            const double xl = x - f.x0, yl = y - f.y0;
+            if (yl > s.surfaceAt(xl)) continue;
+            const double p = eos.rho0 * g * s.pressureHeadAt(xl, yl);
+            t.add({x, y, 0.0}, {s.qxAt(xl, yl), s.qyAt(xl, yl), 0.0}, p, eos.density(p), eos.rho0 * dp * dp, 1.0,
+                  long(Kind::fluid), id++, -1);
+        }
+}
+
 int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.hOverDp - 1e-9)); }
 
 } // namespace
@@ -123,7 +165,8 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
     return pb;
 }
 
-ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings)
+ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings,
+                                const std::filesystem::path& caseDir)
 {
     const ParticleBlocks pb = readParticleBlocks(d, settings);
     const double dp = pb.dp;
@@ -144,10 +187,15 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
         const std::string type = b.getWord("type", blockTypes);
         if (type == "fluid")
         {
-            b.checkKeywords({"type", "box", "level", "U"});
+            b.checkKeywords({"type", "box", "level", "U", "surface"});
             const Box2 box = readBox(b);
             requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
             requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+            if (b.found("surface"))
+            {
+                addSteadySeepageWater(t, b, box, caseDir, settings, dp, id);
+                continue;
+            }
             const double level = b.getOrDefault<double>("level", box.upper[1]);
             std::vector<double> u0{0.0, 0.0};
             if (b.found("U")) u0 = b.getNumbers("U", 2);

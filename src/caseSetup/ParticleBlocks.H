@@ -1,7 +1,9 @@
 // system/blockParticlesDict: the resolution dp, the geometry blocks that become particles, the
 // inlet/outlet buffers and the domain box. Blocks are boxes on the lattice of spacing dp:
 //   fluid   box (x0 y0) (x1 y1); level Y (free surface for the hydrostatic start; default top);
-//           U (ux uy) (initial velocity, default 0)
+//           U (ux uy) (initial velocity, default 0); or instead of level and U
+//           `surface seepPotentialFoam;`: the water of the steady seepage solution in the box (below
+//           its free surface, with its pressure and Darcy velocity; run seepPotentialFoam first)
 //   soil    box ...; zone NAME (a zone of constant/porousProperties)
 //   wall    box ...; either filled with dummy particles, or with `sides (bottom left right top)`
 //           the box is the space they enclose and `layers N` dummy layers are put outside those sides
@@ -49,7 +51,9 @@ std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& s
 // Reads the dictionary and the open boundaries (the solver needs these).
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings);
 
-// Fills the lattice of every block (fluid, soil, wall, inlet and outlet buffers).
-ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings);
+// Fills the lattice of every block (fluid, soil, wall, inlet and outlet buffers); caseDir is where
+// a fluid block with `surface seepPotentialFoam;` finds the steady solution.
+ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings,
+                                const std::filesystem::path& caseDir);
 
 } // namespace seep

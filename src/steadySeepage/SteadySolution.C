@@ -5,14 +5,14 @@
 
 namespace seep {
 
-double SteadySolution::pressureHeadAt(double xp, double yp) const
+double SteadySolution::interpolate(const std::vector<double>& f, double xp, double yp) const
 {
     if (yp >= ny * hy || yp < 0.0) return 0.0;
     const double fx = std::clamp(xp / hx, 0.0, double(nx)), fy = yp / hy;
     const int i = std::min(int(fx), nx - 1), j = std::min(int(fy), ny - 1);
     const double a = fx - i, b = fy - j;
-    return (1 - a) * (1 - b) * pressureHead[node(i, j)] + a * (1 - b) * pressureHead[node(i + 1, j)] +
-           (1 - a) * b * pressureHead[node(i, j + 1)] + a * b * pressureHead[node(i + 1, j + 1)];
+    return (1 - a) * (1 - b) * f[node(i, j)] + a * (1 - b) * f[node(i + 1, j)] + (1 - a) * b * f[node(i, j + 1)] +
+           a * b * f[node(i + 1, j + 1)];
 }
 
 double SteadySolution::surfaceAt(double xp) const

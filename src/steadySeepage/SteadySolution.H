@@ -27,8 +27,12 @@ struct SteadySolution
     long node(int i, int j) const { return long(j) * (nx + 1) + i; }
     double x(int i) const { return i * hx; }
     double y(int j) const { return j * hy; }
-    // Bilinear interpolation of the pressure head (0 outside the grid above H1).
-    double pressureHeadAt(double x, double y) const;
+    // Bilinear interpolation of the pressure head and the Darcy velocity (0 above the grid; x is
+    // clamped to [0, L]).
+    double pressureHeadAt(double x, double y) const { return interpolate(pressureHead, x, y); }
+    double qxAt(double x, double y) const { return interpolate(qx, x, y); }
+    double qyAt(double x, double y) const { return interpolate(qy, x, y); }
+    double interpolate(const std::vector<double>& nodeValues, double x, double y) const;
     // The free surface height at x, linear between the samples.
     double surfaceAt(double x) const;
 };

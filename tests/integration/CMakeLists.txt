@@ -6,10 +6,11 @@ function(seep_case_test name)
         SEEPSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SEEPSPH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
         SEEPSPH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/cases")
-    add_dependencies(${name} seepSphFoam blockParticles)
+    add_dependencies(${name} seepSphFoam blockParticles seepPotentialFoam)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS integration)
 endfunction()
 
 seep_case_test(tankTest)
 seep_case_test(soilColumnTest)
 seep_case_test(darcyDamTest)
+seep_case_test(steadyStartTest)

@@ -40,6 +40,16 @@ public:
         out << '\n' << text << '\n';
     }
 
+    // Replaces the one occurrence of `from` in the case file by `to`; a missing `from` fails the test.
+    void replace(const std::string& file, const std::string& from, const std::string& to) const
+    {
+        std::string text = readText(dir_ / file);
+        const auto at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << "'" << from << "' not found in " << file;
+        text.replace(at, from.size(), to);
+        std::ofstream(dir_ / file) << text;
+    }
+
     // Runs an application on the case; returns its exit code. Output goes to log.<app>. One
     // OpenMP thread: ctest runs two tests at once on two cores, and libgomp's spinning threads
     // slowed each run tenfold when four shared them.

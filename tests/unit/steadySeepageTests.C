@@ -1,10 +1,12 @@
 // The steady free-surface seepage solvers behind seepPotentialFoam (src/steadySeepage).
 #include "BaiocchiSolver.H"
 #include "MappedFreeSurfaceSolver.H"
+#include "SteadySolutionFile.H"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace seep;
 
@@ -132,4 +134,26 @@ TEST(Baiocchi, RefusesANonlinearLaw)
     SeepageProblem p = darcyDam();
     p.law.b = 1.0;
     EXPECT_THROW(solveBaiocchi(p, 10, 20), std::invalid_argument);
+}
+
+// head.vti carries everything the start from the steady state needs, bit for bit.
+TEST(SteadySolutionFile, RoundTrip)
+{
+    const SeepageProblem p = darcyDam();
+    const SteadySolution s = solveMappedFreeSurface(p, 10, 20, {});
+    const auto file = std::filesystem::temp_directory_path() / "seepSphSteadyRoundTrip.vti";
+    writeSteadySolutionFile(file, s, -1.5, 0.25, 1000.0, 9.81);
+    const SteadySolutionFile f = readSteadySolutionFile(file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(f.x0, -1.5);
+    EXPECT_EQ(f.y0, 0.25);
+    EXPECT_EQ(f.solution.nx, s.nx);
+    EXPECT_EQ(f.solution.ny, s.ny);
+    EXPECT_EQ(f.solution.hx, s.hx);
+    EXPECT_EQ(f.solution.pressureHead, s.pressureHead);
+    EXPECT_EQ(f.solution.qx, s.qx);
+    EXPECT_EQ(f.solution.qy, s.qy);
+    EXPECT_EQ(f.solution.surfaceY, s.surfaceY);
+    EXPECT_EQ(f.solution.exitHeight, s.exitHeight);
+    EXPECT_THROW(readSteadySolutionFile(file), std::runtime_error); // gone: a clear error, not a crash
 }

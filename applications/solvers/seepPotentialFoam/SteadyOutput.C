@@ -1,63 +1,12 @@
 #include "SteadyOutput.H"
 
 #include "FieldFile.H"
-
-#include <vtkDoubleArray.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkXMLImageDataWriter.h>
+#include "SteadySolutionFile.H"
 
 #include <iomanip>
 #include <sstream>
-#include <stdexcept>
 
 namespace seep {
-
-namespace {
-
-void writeVti(const std::filesystem::path& file, const SeepageCase& c, const SteadySolution& s, double rho0, double g)
-{
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(s.nx + 1, s.ny + 1, 1);
-    image->SetOrigin(c.x0, c.y0, 0.0);
-    image->SetSpacing(s.hx, s.hy, 1.0);
-    const long n = long(s.nx + 1) * (s.ny + 1);
-    auto array = [&](const char* name, int components) {
-        vtkNew<vtkDoubleArray> a;
-        a->SetName(name);
-        a->SetNumberOfComponents(components);
-        a->SetNumberOfTuples(n);
-        image->GetPointData()->AddArray(a);
-        return a.GetPointer();
-    };
-    vtkDoubleArray* h = array("h", 1);
-    vtkDoubleArray* psi = array("psi", 1);
-    vtkDoubleArray* p = array("p", 1);
-    vtkDoubleArray* U = array("U", 3);
-    for (int j = 0; j <= s.ny; ++j)
-        for (int i = 0; i <= s.nx; ++i)
-        {
-            const long k = s.node(i, j);
-            h->SetValue(k, s.pressureHead[k] + s.y(j) + c.y0);
-            psi->SetValue(k, s.pressureHead[k]);
-            p->SetValue(k, rho0 * g * s.pressureHead[k]);
-            U->SetTuple3(k, s.qx[k], s.qy[k], 0.0);
-        }
-    const auto tmp = temporaryPathFor(file);
-    vtkNew<vtkXMLImageDataWriter> writer;
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputData(image);
-    writer->SetDataModeToAppended();
-    if (writer->Write() != 1)
-    {
-        std::filesystem::remove(tmp);
-        throw std::runtime_error("cannot write " + file.string());
-    }
-    std::filesystem::rename(tmp, file);
-}
-
-} // namespace
 
 void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c, const SteadySolution& s,
                          double rho0, double g, double seconds)
@@ -86,7 +35,7 @@ void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c,
             << "iterations       " << s.iterations << "\n"
             << "seconds          " << seconds << "\n";
 
-    writeVti(dir / "head.vti", c, s, rho0, g);
+    writeSteadySolutionFile(dir / "head.vti", s, c.x0, c.y0, rho0, g);
     writeFileAtomically(dir / "freeSurface.xy", surface.str());
     writeFileAtomically(dir / "seepage.dat", summary.str());
 }

@@ -23,7 +23,7 @@ int main(int argc, char** argv)
             // everything is read and generated before anything is written
             const CaseSettings settings = readCaseSettings(dir);
             const Dictionary blocks = Dictionary::readFile(dir / "system/blockParticlesDict");
-            const ParticleTable table = generateParticles(blocks, settings);
+            const ParticleTable table = generateParticles(blocks, settings, dir);
 
             writeParticleTable(dir / "0", "0", table, 17);
 

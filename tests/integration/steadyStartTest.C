@@ -1,0 +1,72 @@
+// The Darcy dam (tutorials/seepage/rectangularDamDarcy) at dp = 0.5 m started from the steady
+// state of seepPotentialFoam: the water inside the dam is the steady solution's (under its free
+// surface, with its pore pressure and Darcy velocity), so the run is steady from the first step.
+// Started dry, the same run needs about 45 s before its surface is within 0.2 m (RMS) of the
+// reference (measured 2026-12-13: RMS 4.9 m at 5 s, 1.24 m at 20 s, 0.18 m at 45 s).
+#include "CaseRun.H"
+
+#include <cmath>
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+// RMS distance of an SPH surface from the reference over the inside of the dam (0.25..4.75 m).
+double rmsFromReference(const std::vector<std::vector<double>>& sph, const std::vector<std::vector<double>>& ref)
+{
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& row : sph)
+    {
+        if (row[0] < 0.25 || row[0] > 4.75) continue;
+        for (std::size_t k = 1; k < ref.size(); ++k)
+            if (ref[k][0] >= row[0])
+            {
+                const double a = (row[0] - ref[k - 1][0]) / (ref[k][0] - ref[k - 1][0]);
+                const double d = row[1] - ((1 - a) * ref[k - 1][1] + a * ref[k][1]);
+                sum += d * d;
+                ++n;
+                break;
+            }
+    }
+    EXPECT_GT(n, 10) << "the SPH surface does not cover the dam";
+    return n ? std::sqrt(sum / n) : std::nan("");
+}
+
+} // namespace
+
+TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
+{
+    CaseRun c("tutorials/seepage/rectangularDamDarcy", "darcyDamFromSteadyState");
+    c.append("system/blockParticlesDict", "dp 0.5;");
+    c.append("system/controlDict", "endTime 20;\nwriteInterval 10;\nlogInterval 10000;");
+    c.replace("system/blockParticlesDict", "    dam\n    {\n        type    soil;",
+              "    damWater\n    {\n        type    fluid;\n        box     (0 0) ($damWidth $damHeight);\n"
+              "        surface seepPotentialFoam;\n    }\n    dam\n    {\n        type    soil;");
+    // blockParticles needs the steady solution first, and says so
+    ASSERT_NE(c.run("blockParticles"), 0);
+    EXPECT_NE(c.log("blockParticles").find("run seepPotentialFoam first"), std::string::npos);
+    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+
+    // Discharge through the dam from the start: 0-20 s mean of the three sections within 5 % of
+    // Charny's 0.96 m2/s (the tolerance of DarcyDam). Measured 0.977 (the dry start's 0.954 is as
+    // close only because its filling surge overshoots at x = 1 m: the surface test below is the
+    // one that tells the two starts apart).
+    const auto sections = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    const double q = (CaseRun::mean(sections, 1, 0.0, 20.0) + CaseRun::mean(sections, 2, 0.0, 20.0) +
+                      CaseRun::mean(sections, 3, 0.0, 20.0)) / 3.0;
+    EXPECT_NEAR(q, 0.96, 0.05 * 0.96);
+
+    // The surface stays on the reference: RMS within dp/2 = 0.25 m (a Shepard-sum surface is
+    // resolved to half a particle spacing) at 10 and 20 s. Measured 0.057 and 0.050 m; the dry
+    // start is 3.0 and 1.24 m off at those times.
+    const auto ref = CaseRun::readTable(c.dir() / "postProcessing/seepPotentialFoam/freeSurface.xy");
+    for (const char* t : {"10", "20"})
+        EXPECT_LT(rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
+                  0.25)
+            << "at t = " << t << " s";
+    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);
+}
