@@ -90,11 +90,17 @@ SteadySolutionFile readSteadySolutionFile(const std::filesystem::path& file)
         throw std::runtime_error(file.string() + " does not exist: run seepPotentialFoam first");
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(file.c_str());
+    // VTK's own messages about a damaged file would bury the one below
+    const int warnings = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::GlobalWarningDisplayOff();
     reader->Update();
+    vtkObject::SetGlobalWarningDisplay(warnings);
     vtkImageData* image = reader->GetOutput();
     int dims[3];
     image->GetDimensions(dims);
-    if (dims[0] < 2 || dims[1] < 2) throw std::runtime_error(file.string() + " holds no steady solution grid");
+    if (dims[0] < 2 || dims[1] < 2)
+        throw std::runtime_error(file.string() + " cannot be read as the grid of a steady solution (damaged, or not "
+                                                 "written by seepPotentialFoam): rerun seepPotentialFoam");
     double origin[3], spacing[3];
     image->GetOrigin(origin);
     image->GetSpacing(spacing);

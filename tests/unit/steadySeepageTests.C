@@ -144,6 +144,8 @@ TEST(SteadySolutionFile, RoundTrip)
     const auto file = std::filesystem::temp_directory_path() / "seepSphSteadyRoundTrip.vti";
     writeSteadySolutionFile(file, s, -1.5, 0.25, 1000.0, 9.81);
     const SteadySolutionFile f = readSteadySolutionFile(file);
+    std::filesystem::resize_file(file, 300); // a damaged file: a clear error, not a crash
+    EXPECT_THROW(readSteadySolutionFile(file), std::runtime_error);
     std::filesystem::remove(file);
     EXPECT_EQ(f.x0, -1.5);
     EXPECT_EQ(f.y0, 0.25);
