@@ -4,14 +4,20 @@
 // not integrated: they carry the hydrostatic pressure of the level and move along x with the
 // water's velocity just in front of the plane (the water decides how much flows, the reservoir
 // holds the level).
-// After each step:
-//  - a buffer particle that crossed the plane into the domain becomes water (counted in), and a
-//    copy takes its place one buffer depth further back, so the reservoir stays full;
-//  - water that crossed an outlet plane joins the outlet's buffer on its way out (counted out),
-//    and the outlet's buffer particles that leave its far end are removed;
-//  - water that flowed back across an inlet plane is removed (counted out); the buffer of an
-//    open inlet never moves backwards (OpenBoundaryState.H), that of a lidded one wraps round.
-// So each inlet row stays a regular lattice whose copies land exactly one depth behind.
+// After each step (OpenBoundaryState.H), the same rules for inlet and outlet:
+//  - a buffer particle that crossed the plane into the domain becomes water (counted in);
+//  - water that crossed the plane into the reservoir joins the buffer (counted out) and moves
+//    with it, so back-flow is taken up as it would be by a reservoir, and given back unchanged;
+//  - buffer particles that pass the buffer's far end are removed, and each row of the buffer is
+//    refilled at its far end where its rearmost particle has moved a spacing away from it.
+// Every particle of a row gets the same velocity, so a row is a rigid lattice and the refills land
+// exactly a spacing behind. (Two earlier designs failed on the Darcy dam at dp = 0.5 m, both from
+// the steady state over 120 s: an open inlet that only ever moved forward rectified the
+// reservoir's sloshing into a net inflow, raising the reservoir to 10.7 m and the dam's surface by
+// 0.45 m on average, with inflow swings of -4.5 to +7.2 m2/s; copying each emitted particle one
+// buffer depth behind, with a lattice that wrapped round when drawn back, put particles on top of
+// each other at the plane and pushed 144 into the base. This design: reservoir level 9.95-10.00 m,
+// inflow 118.5 m2 against outflow 114.8 m2 in 120 s, none into walls.)
 // Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
 // -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
 // and in the log and flowRate, inflow counts at inlets and outflow at outlets.
@@ -19,6 +25,8 @@
 
 #include "Particles.H"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace seep {
@@ -36,6 +44,10 @@ struct OpenBoundary
     double dp = 0.1;
 
     double depth() const { return layers * dp; }
+    // The buffer's lattice rows: heights base + (r + 1/2) dp up to the level (or the lid).
+    int rows() const { return int(std::lround((std::min(level, top) - base) / dp)); }
+    double rowHeight(int r) const { return base + (r + 0.5) * dp; }
+    int rowOf(double y) const { return int(std::floor((y - base) / dp)); }
     // Signed distance along the flow direction from the plane.
     double s(double x) const { return direction * (x - plane); }
     // Distance from the plane into the domain (negative inside the buffer).
@@ -58,7 +70,7 @@ struct BoundaryCounters
     double volumeIn = 0.0;  // through inlet planes, positive into the domain
     double volumeOut = 0.0; // through outlet planes, positive out of the domain
     long emitted = 0;       // buffer particles that became water
-    long removed = 0;       // outlet buffer particles that left the buffer's far end
+    long removed = 0;       // buffer particles that left the buffer's far end
     long lost = 0;          // water particles that left the domain box elsewhere
     long intoWalls = 0;     // water particles found inside a wall (and removed)
 };

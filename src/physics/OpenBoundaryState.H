@@ -8,11 +8,6 @@
 
 namespace seep {
 
-// Distance in front of the plane at which the water's velocity is sampled for a buffer: of 0,
-// h/2, h and 2h, h/2 lost the least head across the buffers of a soil column (at the outlet
-// 1.6 % against 3.5 %, 6 % and 12 %; at the inlet 2h lost 10 to 17 % where h/2 lost 0 to 3 %).
-inline double samplingDistance(double h) { return 0.5 * h; }
-
 // Shepard-interpolated x-velocity of the water (fluid particles only) at `x`; 0 where there is
 // less than a tenth of a kernel of water (no meaningful velocity to take over).
 template<int D, class Kernel>
@@ -32,10 +27,14 @@ double waterVelocityX(const System<D>& sys, const Kernel& kernel, const Vec<D>& 
     return sumVW > 0.1 ? sumUW / sumVW : 0.0;
 }
 
-// Buffer particles: hydrostatic pressure of the level held, and the water's velocity along x in
-// front of the plane at the particle's height. Sampling at a fixed distance, not at each
-// particle's mirror point, moves every particle of a row alike, so a row stays a regular lattice
-// and its refills land exactly one buffer depth behind.
+// Buffer particles: hydrostatic pressure of the level held, and the water's velocity along x at
+// the plane, at the particle's height. Sampling at one place, not at each particle's mirror
+// point, moves every particle of a row alike, so a row stays a regular lattice (refillBuffer).
+// At the plane rather than further in: in the Darcy soil column (tests/integration/
+// soilColumnTest.C, 2-20 s means) the discharge was -1.8 % sampled at the plane, -4.7 % at h/2
+// and -6.8 % at h, the further in the more head lost across the buffers (Ergun column: -2.6 %
+// at the plane, -3.7 % at h/2); in the Darcy dam it made no measurable difference (0.924 and
+// 0.926 m2/s over 20-120 s at dp = 0.5 m).
 template<int D, class Kernel>
 void imposeBufferState(System<D>& sys, const Kernel& kernel)
 {
@@ -53,18 +52,9 @@ void imposeBufferState(System<D>& sys, const Kernel& kernel)
         {
             if (b.kind != f.kind[i] || !b.claims(f.x[i][0])) continue;
             Vec<D> xs = f.x[i];
-            xs[0] = b.xAt(samplingDistance(sys.h));
+            xs[0] = b.plane;
             f.v[i] = Vec<D>::Zero();
-            const double u = waterVelocityX(sys, kernel, xs);
-            // An inlet's open reservoir only gives water: copying a backward velocity as well let
-            // the buffer and the water in front of it retreat together with the free surface, a
-            // sloshing mode nothing restores (in the Darcy dam at dp = 0.5 m: discharge -4.5 %,
-            // inflow 1.36 against outflow 1.03, 103 particles pushed into the base; with the
-            // clamp -1.5 %, 1.00 against 1.00, none). Under a lid (top below the level) there is
-            // no free surface to slosh, and the clamp would only rectify the acoustic oscillation
-            // of the water column (soil column: -10 % of discharge), so it is not applied there.
-            const bool openReservoir = b.kind == Kind::inlet && b.top >= b.level;
-            f.v[i][0] = openReservoir ? b.direction * std::max(0.0, b.direction * u) : u;
+            f.v[i][0] = waterVelocityX(sys, kernel, xs);
             f.p[i] = eos.rho0 * gMag * std::max(0.0, b.level - f.x[i][1]);
             f.rho[i] = eos.density(f.p[i]);
             break;
@@ -83,6 +73,50 @@ bool insideWall(const System<D>& sys, const Vec<D>& x)
         if (((x - sys.wall.x[w]).cwiseAbs().array() < half).all()) inside = true;
     });
     return inside;
+}
+
+// Keeps each row of a buffer full at its far end: where the rearmost particle of a row has moved
+// a spacing or more away from the far end, particles are added a spacing behind it. A row moves
+// rigidly (imposeBufferState), so it stays a lattice; water that joined the buffer at the plane
+// moves with it and leaves again as it came, without copies (a copy per emission would pile up
+// at the far end for a particle that crosses the plane back and forth).
+template<int D>
+void refillBuffer(System<D>& sys, const OpenBoundary& b)
+{
+    auto& f = sys.fluid;
+    const auto& eos = sys.constants.eos;
+    const int rows = b.rows();
+    if (rows <= 0) return;
+    std::vector<double> rear(rows, 0.0); // d of the rearmost particle of each row (0: none)
+    std::vector<long> rearIndex(rows, -1);
+    const std::size_t n = f.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (f.kind[i] != b.kind || !b.claims(f.x[i][0])) continue;
+        const int r = b.rowOf(f.x[i][1]);
+        if (r < 0 || r >= rows) continue;
+        const double d = b.intoDomain(f.x[i][0]);
+        if (d < rear[r])
+        {
+            rear[r] = d;
+            rearIndex[r] = long(i);
+        }
+    }
+    const double tolerance = 1e-9 * b.dp;
+    for (int r = 0; r < rows; ++r)
+    {
+        const Vec<D> x0 = rearIndex[r] >= 0 ? f.x[rearIndex[r]] : Vec<D>::Zero();
+        const Vec<D> v0 = rearIndex[r] >= 0 ? f.v[rearIndex[r]] : Vec<D>::Zero();
+        const double mass = rearIndex[r] >= 0 ? f.mass[rearIndex[r]] : eos.rho0 * std::pow(b.dp, D);
+        for (double d = rear[r] - b.dp; d >= -b.depth() - tolerance; d -= b.dp)
+        {
+            Vec<D> x = x0;
+            x[0] = b.xAt(d);
+            x[1] = b.rowHeight(r);
+            const double p = eos.rho0 * sys.gravity() * std::max(0.0, b.level - x[1]);
+            f.add(x, v0, eos.density(p), p, mass, b.kind, sys.nextId++);
+        }
+    }
 }
 
 // After a step: the exchanges of OpenBoundary.H, and the removal of water that left the domain
@@ -114,32 +148,18 @@ void exchangeWithBuffers(System<D>& sys)
             if (f.kind[i] == Kind::fluid && d < 0.0)
             {
                 count(b, -volume);
-                if (b.kind == Kind::inlet) // flowed back into the reservoir
-                    remove[i] = 1;
-                else // on its way out through the outlet's buffer
-                    f.kind[i] = b.kind;
+                f.kind[i] = b.kind; // into the reservoir: it joins the buffer
             }
             else if (f.kind[i] == b.kind && d >= 0.0)
             {
-                f.kind[i] = Kind::fluid;
                 count(b, volume);
+                f.kind[i] = Kind::fluid;
                 ++k.emitted;
-                if (f.x[i][1] < std::min(b.level, b.top))
-                {
-                    Vec<D> copy = f.x[i];
-                    copy[0] = b.xAt(d - b.depth());
-                    f.add(copy, f.v[i], f.rho[i], f.p[i], f.mass[i], b.kind, sys.nextId++);
-                }
             }
             else if (f.kind[i] == b.kind && d < -b.depth())
             {
-                if (b.kind == Kind::inlet) // a lidded inlet drawn backwards: the lattice wraps round
-                    f.x[i][0] = b.xAt(d + b.depth());
-                else
-                {
-                    remove[i] = 1;
-                    ++k.removed;
-                }
+                remove[i] = 1;
+                ++k.removed;
             }
             break;
         }
@@ -154,8 +174,8 @@ void exchangeWithBuffers(System<D>& sys)
             ++k.intoWalls;
         }
     }
-    remove.resize(f.size(), 0); // the buffer copies appended above are kept
     f.removeIf([&](std::size_t i) { return remove[i] != 0; });
+    for (const OpenBoundary& b : sys.boundaries) refillBuffer(sys, b);
 }
 
 } // namespace seep

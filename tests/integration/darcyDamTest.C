@@ -29,7 +29,10 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_NEAR(q3, q2, 0.02 * charny);
     // Tolerance 5 % of Charny: the buffers lose up to 3 % of the head across their interface
     // (soil column test) and the 50 s mean carries about 2 % of sampling noise.
-    // Measured on 2026-12-13: -1.5 %.
+    // Measured on 2026-12-13: -4.7 % (-1.5 % before the inlet stopped rectifying the reservoir's
+    // sloshing into a net inflow, which held the reservoir up to 0.7 m above its level; see
+    // OpenBoundary.H). The reservoir now holds its head (probe at x = -3.5 m: 10.09 m), so the
+    // deficit is the dam's own at dp = 0.5 m: docs/accuracy.md has its convergence with dp.
     EXPECT_NEAR((q1 + q2 + q3) / 3.0, charny, 0.05 * charny);
 
     // Inflow equals outflow at steady state: particle volumes counted at the inlet and outlet

@@ -19,9 +19,10 @@ double measuredDischarge(const CaseRun& c)
 
 // Tolerance 5 %: the water is compressible (density varies by rho g (H1 - H2)/(rho0 c0^2)
 // = 1.2 % along the column at c0 = 20 m/s), the buffers lose part of the head across their
-// interface (1.6 to 3 % measured, see OpenBoundaryState.H), and the sampled section flux
+// interface (2 to 3 % measured, see OpenBoundaryState.H), and the sampled section flux
 // fluctuates by about 4 % from one 1 s mean to the next, so by about 2 % over 4 s.
-// Measured on 2026-12-13: Ergun -3.3 %, Darcy 0.0 %.
+// Measured on 2026-12-13: Ergun -2.4 %, Darcy -2.6 % (velocity of the buffers sampled at the plane,
+// OpenBoundaryState.H).
 constexpr double tolerance = 0.05;
 constexpr double rho = 1000.0, g = 9.81, i = 0.25, height = 1.0;
 
