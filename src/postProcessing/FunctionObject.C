@@ -3,6 +3,7 @@
 #include "FlowRate.H"
 #include "FreeSurface.H"
 #include "Probes.H"
+#include "ReferenceError.H"
 #include "SectionFlow.H"
 
 namespace seep {
@@ -17,7 +18,7 @@ makeFunctionObjects(const Dictionary& functions, const std::filesystem::path& ca
     {
         if (!e.isDict()) functions.fail(e.keyword, "each function object is a sub-dictionary: " + e.keyword + " { type ...; }");
         const Dictionary& d = *e.dict;
-        const std::string type = d.getWord("type", {"probes", "freeSurface", "flowRate", "sectionFlow"});
+        const std::string type = d.getWord("type", {"probes", "freeSurface", "flowRate", "sectionFlow", "referenceError"});
         d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime"}, "adjustableRunTime");
         const double interval = d.getOrDefault<double>("writeInterval", defaultInterval);
         if (!(interval > 0.0)) d.fail("writeInterval", "writeInterval must be positive");
@@ -28,6 +29,8 @@ makeFunctionObjects(const Dictionary& functions, const std::filesystem::path& ca
             out.push_back(std::make_unique<FreeSurface<2>>(e.keyword, d, dir, interval, startTime, timePrecision, sys));
         else if (type == "sectionFlow")
             out.push_back(std::make_unique<SectionFlow<2>>(e.keyword, d, dir / start, interval, startTime, sys));
+        else if (type == "referenceError")
+            out.push_back(std::make_unique<ReferenceError<2>>(e.keyword, d, caseDir, dir / start, interval, startTime, sys));
         else
         {
             d.checkKeywords({"type", "writeInterval", "writeControl"});

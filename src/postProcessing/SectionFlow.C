@@ -1,7 +1,7 @@
 #include "SectionFlow.H"
 
-#include "Interpolation.H"
 
+#include <cmath>
 #include <iomanip>
 
 namespace seep {
@@ -17,22 +17,24 @@ SectionFlow<2>::SectionFlow(const std::string& name, const Dictionary& d, const 
 }
 
 template<>
-double SectionFlow<2>::discharge(const System<2>& sys, const RateEvaluator<2>& kernel, double x)
+double SectionFlow<2>::discharge(const System<2>& sys, double x)
 {
-    const double dy = 0.25 * sys.dp;
-    double q = 0.0, previous = 0.0;
-    for (double y = sys.domainMin[1]; y <= sys.domainMax[1]; y += dy)
+    const auto& f = sys.fluid;
+    const double h = sys.h;
+    double q = 0.0;
+    for (std::size_t j = 0; j < f.size(); ++j)
     {
-        const PointSample<2> s = samplePoint(sys, kernel, Vec<2>(x, y));
-        const double u = s.wet() ? s.U[0] : 0.0;
-        q += 0.5 * (u + previous) * dy;
-        previous = u;
+        if (f.kind[j] != Kind::fluid) continue;
+        const double r = std::abs(f.x[j][0] - x) / h;
+        if (r >= 2.0) continue;
+        const double t = 0.5 * r, a = 1.0 - t; // 1-D Wendland C4: (3 / 4h) (1 - t)^5 (1 + 5t + 8t^2)
+        q += f.mass[j] / f.rho[j] * f.v[j][0] * 0.75 / h * a * a * a * a * a * (1.0 + 5.0 * t + 8.0 * t * t);
     }
     return q;
 }
 
 template<>
-void SectionFlow<2>::write(double time, const System<2>& sys, const RateEvaluator<2>& kernel)
+void SectionFlow<2>::write(double time, const System<2>& sys, const RateEvaluator<2>&)
 {
     if (!out_.is_open()) // opened at the first write: a bad input writes nothing
     {
@@ -43,7 +45,7 @@ void SectionFlow<2>::write(double time, const System<2>& sys, const RateEvaluato
         out_ << '\n';
     }
     out_ << std::setprecision(8) << time;
-    for (double x : xs_) out_ << ' ' << discharge(sys, kernel, x);
+    for (double x : xs_) out_ << ' ' << discharge(sys, x);
     out_ << std::endl;
 }
 

@@ -1,8 +1,13 @@
 // `type sectionFlow; sections (x1 x2 ...);` discharge per unit width [m2/s] through vertical
-// lines x = x_i: q = integral of u_x dy over the wet part of the line, with u_x the SPH
-// (Shepard) interpolation of the water velocity (in soil: the Darcy velocity) sampled every
-// dp/4 and integrated by the trapezoidal rule. Smooth in time, unlike counting crossing
-// particles, so it is the discharge to compare with a steady reference.
+// lines x = x_i, from the water particles near each line:
+//     q(x_i) = sum_j V_j u_x,j w(x_j - x_i),   V_j = m_j / rho_j,
+// with w the 1-D Wendland C4 weight of support 2h (integral 1). Each particle stands for its
+// volume of free water moving at the Darcy velocity (shared/notes/model.md section 1), so the sum
+// is the flux through the line averaged over a band of width about 2h, whatever the walls and the
+// free surface do; on a lattice of spacing h/1.5 the weights sum to 1 within 0.09 % (C2: 0.3 %). (A line integral of the Shepard-
+// interpolated velocity, which the walls' zero velocity pulled down within 2h of the base, read
+// the Darcy dam's discharge 5 % low at dp = 0.5 and 1 m alike: 0.915 m2/s where the particles
+// themselves carried 0.97.) Smooth in time, unlike counting crossing particles.
 // Written to postProcessing/<name>/<startTime>/sectionFlow.dat, columns `# Time q(x=x1) ...`.
 #pragma once
 
@@ -20,7 +25,7 @@ public:
                 double interval, double startTime, const System<D>& sys);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
-    static double discharge(const System<D>& sys, const RateEvaluator<D>& kernel, double x);
+    static double discharge(const System<D>& sys, double x);
 
 private:
     std::vector<double> xs_;

@@ -13,6 +13,7 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     CaseRun c("tutorials/seepage/rectangularDamDarcy", "darcyDam");
     c.append("system/blockParticlesDict", "dp 0.5;");
     c.append("system/controlDict", "endTime 120;\nwriteInterval 10;\nlogInterval 10000;");
+    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam"); // for referenceError
     ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
     ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
 
@@ -28,11 +29,8 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_NEAR(q1, q2, 0.02 * charny);
     EXPECT_NEAR(q3, q2, 0.02 * charny);
     // Tolerance 5 % of Charny: the buffers lose up to 3 % of the head across their interface
-    // (soil column test) and the 50 s mean carries about 2 % of sampling noise.
-    // Measured on 2026-12-13: -4.7 % (-1.5 % before the inlet stopped rectifying the reservoir's
-    // sloshing into a net inflow, which held the reservoir up to 0.7 m above its level; see
-    // OpenBoundary.H). The reservoir now holds its head (probe at x = -3.5 m: 10.09 m), so the
-    // deficit is the dam's own at dp = 0.5 m: docs/accuracy.md has its convergence with dp.
+    // (soil column test) and the 50 s mean carries about 2 % of sampling noise. Measured on
+    // 2026-12-14: +1.1 % (docs/accuracy.md: +4.9 % at dp = 1 m, converging with dp).
     EXPECT_NEAR((q1 + q2 + q3) / 3.0, charny, 0.05 * charny);
 
     // Inflow equals outflow at steady state: particle volumes counted at the inlet and outlet
@@ -48,6 +46,11 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     for (const auto& row : surface)
         if (row[0] < 5.0) exitHeight = row[1];
     EXPECT_GT(exitHeight, 2.0 + 0.5);
+
+    // The surface against seepPotentialFoam's (referenceError, 90-120 s mean): RMS over the dam's
+    // width within dp/2 = 0.25 m, the resolution of a Shepard-sum surface. Measured 0.17 m.
+    const auto distance = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
+    EXPECT_LT(CaseRun::mean(distance, 1, 90.0, 120.0), 0.25);
 
     // No water through the base or out of the domain.
     EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);

@@ -1,0 +1,92 @@
+#include "ReferenceError.H"
+
+#include "FreeSurface.H"
+
+#include <cmath>
+#include <iomanip>
+
+namespace seep {
+
+template<>
+ReferenceError<2>::ReferenceError(const std::string& name, const Dictionary& d, const std::filesystem::path& caseDir,
+                                  const std::filesystem::path& dir, double interval, double startTime,
+                                  const System<2>& sys)
+    : FunctionObject<2>(name, interval, startTime), dir_(dir)
+{
+    d.checkKeywords({"type", "writeInterval", "writeControl", "columns", "threshold"});
+    const int columns = d.getOrDefault<int>("columns", 100);
+    if (columns < 1) d.fail("columns", "columns must be at least 1");
+    threshold_ = d.getOrDefault<double>("threshold", 0.5);
+    if (!(threshold_ > 0.0 && threshold_ < 1.0)) d.fail("threshold", "threshold must lie between 0 and 1");
+    try
+    {
+        reference_ = readSteadySolutionFile(caseDir / "postProcessing/seepPotentialFoam/head.vti");
+    }
+    catch (const std::runtime_error& e)
+    {
+        d.fail("type", std::string(e.what()) + " (run seepPotentialFoam first)");
+    }
+    const SteadySolution& s = reference_.solution;
+    const double L = s.nx * s.hx;
+    for (int c = 0; c < columns; ++c) xs_.push_back(reference_.x0 + (c + 0.5) * L / columns);
+    xs_.push_back(reference_.x0 + L - 0.5 * sys.dp); // the face column, last
+}
+
+template<>
+ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEvaluator<2>& kernel) const
+{
+    const SteadySolution& s = reference_.solution;
+    const double x0 = reference_.x0, y0 = reference_.y0, L = s.nx * s.hx;
+    const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, y0, sys.domainMax[1], threshold_);
+    ReferenceDistance r;
+    const std::size_t n = xs_.size() - 1;
+    auto error = [&](std::size_t c) {
+        const double y = std::isfinite(ys[c]) ? ys[c] : y0;
+        return (y - y0) - s.surfaceAt(xs_[c] - x0);
+    };
+    for (std::size_t c = 0; c < n; ++c)
+    {
+        const double e = error(c);
+        r.surfaceRMS += e * e;
+        r.surfaceMean += e;
+        r.surfaceMax = std::max(r.surfaceMax, std::abs(e));
+    }
+    r.surfaceRMS = std::sqrt(r.surfaceRMS / double(n));
+    r.surfaceMean /= double(n);
+    r.faceError = error(n);
+
+    const auto& f = sys.fluid;
+    const double rhoG = sys.constants.eos.rho0 * sys.gravity();
+    double sum = 0.0;
+    long count = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+        if (f.kind[i] != Kind::fluid) continue;
+        const double x = f.x[i][0] - x0, y = f.x[i][1] - y0;
+        if (x < 0.0 || x > L || y < 0.0 || y > s.surfaceAt(x)) continue;
+        const double e = f.p[i] / rhoG - s.pressureHeadAt(x, y);
+        sum += e * e;
+        ++count;
+    }
+    r.headRMS = count ? std::sqrt(sum / double(count)) : std::nan("");
+    return r;
+}
+
+template<>
+void ReferenceError<2>::write(double time, const System<2>& sys, const RateEvaluator<2>& kernel)
+{
+    const ReferenceDistance r = distance(sys, kernel);
+    if (!out_.is_open()) // opened at the first write: a bad input writes nothing
+    {
+        const SteadySolution& s = reference_.solution;
+        std::filesystem::create_directories(dir_);
+        out_.open(dir_ / "referenceError.dat");
+        out_ << "# distance from seepPotentialFoam's steady solution (" << s.nx << " x " << s.ny
+             << " cells, exit point " << s.exitHeight << " m), in m\n"
+             << "# Time surfaceRMS surfaceMax surfaceMean faceError headRMS\n";
+    }
+    out_ << std::setprecision(6) << time << ' ' << r.surfaceRMS << ' ' << r.surfaceMax << ' ' << r.surfaceMean << ' '
+         << r.faceError << ' ' << r.headRMS << std::endl;
+}
+
+} // namespace seep

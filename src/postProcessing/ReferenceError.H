@@ -1,0 +1,45 @@
+// `type referenceError;` how far the run is from seepPotentialFoam's steady solution of the same
+// case (postProcessing/seepPotentialFoam/head.vti, which must exist): at each write, one line of
+// postProcessing/<name>/<startTime>/referenceError.dat with, in metres,
+//   surfaceRMS, surfaceMax  the free surface (water Shepard sum 0.5, as `freeSurface`) against the
+//                           reference on `columns` columns evenly over the soil block (default
+//                           100; a dry column counts as a surface on the base);
+//   surfaceMean             the mean signed difference (negative: the run's surface is low);
+//   faceError               the same difference in the column half a spacing inside the seepage face
+//                           (the run's exit point, next to the reference's);
+//   headRMS                 the pore pressure head p/(rho0 g) of the water particles in the soil
+//                           block below the reference surface against the reference's.
+// The convergence scripts (etc/RunFunctions: sphConvergence) read this file.
+#pragma once
+
+#include "FunctionObject.H"
+#include "SteadySolutionFile.H"
+
+#include <fstream>
+
+namespace seep {
+
+struct ReferenceDistance
+{
+    double surfaceRMS = 0, surfaceMax = 0, surfaceMean = 0, faceError = 0, headRMS = 0;
+};
+
+template<int D>
+class ReferenceError final : public FunctionObject<D>
+{
+public:
+    ReferenceError(const std::string& name, const Dictionary& d, const std::filesystem::path& caseDir,
+                   const std::filesystem::path& dir, double interval, double startTime, const System<D>& sys);
+    void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
+
+    ReferenceDistance distance(const System<D>& sys, const RateEvaluator<D>& kernel) const;
+
+private:
+    SteadySolutionFile reference_;
+    std::vector<double> xs_; // columns, case coordinates
+    double threshold_ = 0.5;
+    std::filesystem::path dir_;
+    std::ofstream out_;
+};
+
+} // namespace seep

@@ -1,0 +1,58 @@
+// Function objects measured on particle sets whose answer is known exactly.
+#include "SectionFlow.H"
+
+#include <gtest/gtest.h>
+
+using namespace seep;
+
+namespace {
+
+// Water on the lattice of [0, 4] x [0, depth] at spacing dp, velocity u(y) along x, over a base of
+// dummy wall particles at rest (which must not count).
+template<class Profile>
+System<2> channel(double dp, double depth, Profile u)
+{
+    System<2> sys;
+    sys.dp = dp;
+    sys.h = 1.5 * dp;
+    const double rho0 = 1000.0;
+    for (double y = 0.5 * dp; y < depth; y += dp)
+        for (double x = 0.5 * dp; x < 4.0; x += dp)
+            sys.fluid.add(Vec<2>(x, y), Vec<2>(u(y), 0.0), rho0, 0.0, rho0 * dp * dp, Kind::fluid, 0);
+    for (double y = -0.5 * dp; y > -4 * dp; y -= dp)
+        for (double x = 0.5 * dp; x < 4.0; x += dp)
+        {
+            sys.wall.x.push_back(Vec<2>(x, y));
+            sys.wall.v.push_back(Vec<2>::Zero());
+        }
+    return sys;
+}
+
+} // namespace
+
+// A uniform stream of depth 2 m at 0.3 m/s carries 0.6 m2/s through every line, whatever its
+// position relative to the lattice. Tolerance 1e-3 relative: the lattice sum of the 1-D weight
+// (spacing h/1.5) reproduces its integral to 0.09 % at worst (computed: +0.07 % on a lattice
+// node, -0.07 % halfway between two); the depth is exact.
+TEST(SectionFlow, UniformStreamOverAWall)
+{
+    const System<2> sys = channel(0.1, 2.0, [](double) { return 0.3; });
+    for (double x : {1.0, 1.53, 2.0, 2.97})
+        EXPECT_NEAR(SectionFlow<2>::discharge(sys, x), 0.6, 0.6e-3) << "at x = " << x;
+}
+
+// A sheared stream u = y (m/s) of depth 2 m: q = 2 m2/s. The lattice's midpoint rule in y is
+// exact for a linear profile, so the tolerance is that of the weights in x (0.1 %).
+TEST(SectionFlow, LinearProfileIntegratesExactly)
+{
+    const System<2> sys = channel(0.05, 2.0, [](double y) { return y; });
+    EXPECT_NEAR(SectionFlow<2>::discharge(sys, 2.0), 2.0, 2.0e-3);
+}
+
+// Buffer particles are the reservoir's, not the domain's water: they are left out.
+TEST(SectionFlow, CountsWaterOnly)
+{
+    System<2> sys = channel(0.1, 1.0, [](double) { return 1.0; });
+    for (auto& k : sys.fluid.kind) k = Kind::inlet;
+    EXPECT_EQ(SectionFlow<2>::discharge(sys, 2.0), 0.0);
+}
