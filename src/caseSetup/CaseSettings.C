@@ -44,7 +44,7 @@ Eigen::Vector3d readGravity(const Dictionary& d)
 
 SchemeSettings readSchemes(const Dictionary& d)
 {
-    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration"});
+    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration", "dragIntegration"});
     SchemeSettings s;
     const std::string k =
         d.getWordOrDefault("kernel", {"WendlandC6", "WendlandC2", "cubicSpline"}, "WendlandC6");
@@ -74,6 +74,9 @@ SchemeSettings readSchemes(const Dictionary& d)
         if (s.artificialAlpha < 0.0) v.fail("artificial", "the artificial viscosity alpha must not be negative");
     }
     d.getWordOrDefault("timeIntegration", {"symplectic"}, "symplectic");
+    s.drag = d.getWordOrDefault("dragIntegration", {"explicit", "exact"}, "explicit") == "exact"
+                 ? DragIntegration::exact
+                 : DragIntegration::explicitEuler;
     return s;
 }
 

@@ -82,7 +82,8 @@ void writeSolverState(const fs::path& dir, const std::string& timeName, const So
       << "emitted         " << s.counters.emitted << ";\n"
       << "removed         " << s.counters.removed << ";\n"
       << "lost            " << s.counters.lost << ";\n"
-      << "intoWalls       " << s.counters.intoWalls << ";\n";
+      << "intoWalls       " << s.counters.intoWalls << ";\n"
+      << "keptOutOfWalls  " << s.counters.keptOutOfWalls << ";\n";
     writeFileAtomically(dir / "solverState", o.str());
 }
 
@@ -101,6 +102,7 @@ SolverState readSolverState(const fs::path& dir)
     s.counters.removed = d.get<long>("removed");
     s.counters.lost = d.get<long>("lost");
     s.counters.intoWalls = d.get<long>("intoWalls");
+    s.counters.keptOutOfWalls = d.getOrDefault<long>("keptOutOfWalls", 0);
     return s;
 }
 

@@ -28,6 +28,7 @@ struct FluidForces
         const auto& w = sys.wall;
         const double support2 = kernel.support() * kernel.support();
         const Vec<D> g = sys.g;
+        const double rho0 = sys.constants.eos.rho0;
         const auto& order = sys.fluidCells.order();
         const long n = long(order.size());
         const Continuity continuity;
@@ -43,12 +44,14 @@ struct FluidForces
             P.rhoa = f.rho[a];
             P.pa = f.p[a];
             const Vec<D> xa = f.x[a], va = f.v[a];
+            bool alone = true;
 
             sys.fluidCells.forEachCandidate(xa, [&](int b) {
                 if (b == a) return;
                 P.r = xa - f.x[b];
                 P.r2 = P.r.squaredNorm();
                 if (P.r2 >= support2) return;
+                alone = false;
                 P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
                 P.mb = f.mass[b];
                 P.rhob = f.rho[b];
@@ -64,12 +67,16 @@ struct FluidForces
             });
             // A wall pushes but never pulls: against walls a negative water pressure counts as
             // zero, so that the free surface does not stick to them (and no tension drags
-            // particles into them).
+            // particles into them); and water moving away from a wall relaxes towards the rest
+            // density but not beyond it (continuity alone took a splash particle leaving the dam
+            // break's lid to 0.59 rho0, a tension of -0.97 B; see Droplets.H).
             P.pa = std::max(0.0, f.p[a]);
+            const double drhodtFluid = R.drhodt;
             sys.wallCells.forEachCandidate(xa, [&](int b) {
                 P.r = xa - w.x[b];
                 P.r2 = P.r.squaredNorm();
                 if (P.r2 >= support2) return;
+                alone = false;
                 P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
                 P.mb = w.mass[b];
                 P.rhob = w.rho[b];
@@ -81,8 +88,10 @@ struct FluidForces
                 laminar.add(P, R);
                 artificial.add(P, R);
             });
+            if (R.drhodt < drhodtFluid && f.rho[a] <= rho0) R.drhodt = drhodtFluid;
             f.drhodt[a] = R.drhodt;
             f.dvdt[a] = R.dvdt + g;
+            f.isolated[a] = alone;
         }
     }
 };

@@ -72,7 +72,8 @@ struct BoundaryCounters
     long emitted = 0;       // buffer particles that became water
     long removed = 0;       // buffer particles that left the buffer's far end
     long lost = 0;          // water particles that left the domain box elsewhere
-    long intoWalls = 0;     // water particles found inside a wall (and removed)
+    long intoWalls = 0;     // water particles found inside a wall that could not be put back (removed)
+    long keptOutOfWalls = 0; // water particles put back on a wall's face (WallContact.H)
 };
 
 } // namespace seep

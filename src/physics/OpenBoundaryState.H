@@ -3,6 +3,7 @@
 #pragma once
 
 #include "System.H"
+#include "WallContact.H"
 
 #include <cmath>
 
@@ -62,19 +63,6 @@ void imposeBufferState(System<D>& sys, const Kernel& kernel)
     }
 }
 
-// The walls are lattices of dummy particles: the solid is the union of their cells of side dp.
-// A water particle inside one has gone through the wall's surface.
-template<int D>
-bool insideWall(const System<D>& sys, const Vec<D>& x)
-{
-    bool inside = false;
-    const double half = 0.5 * sys.dp * (1.0 - 1e-9);
-    sys.wallCells.forEachCandidate(x, [&](int w) {
-        if (((x - sys.wall.x[w]).cwiseAbs().array() < half).all()) inside = true;
-    });
-    return inside;
-}
-
 // Keeps each row of a buffer full at its far end: where the rearmost particle of a row has moved
 // a spacing or more away from the far end, particles are added a spacing behind it. A row moves
 // rigidly (imposeBufferState), so it stays a lattice; water that joined the buffer at the plane
@@ -119,9 +107,8 @@ void refillBuffer(System<D>& sys, const OpenBoundary& b)
     }
 }
 
-// After a step: the exchanges of OpenBoundary.H, and the removal of water that left the domain
-// box or got into a wall (counted: a particle in a wall is a failure of the wall model that the
-// log reports).
+// After a step: the exchanges of OpenBoundary.H, the removal of water that left the domain box,
+// and the walls' impermeability (WallContact.H; counted, as the log reports).
 template<int D>
 void exchangeWithBuffers(System<D>& sys)
 {
@@ -168,7 +155,7 @@ void exchangeWithBuffers(System<D>& sys)
             if (!(f.x[i][dim] >= sys.domainMin[dim] && f.x[i][dim] <= sys.domainMax[dim])) remove[i] = 1;
         if (remove[i])
             ++k.lost;
-        else if (insideWall(sys, f.x[i]))
+        else if (!keepOutOfWalls(sys, i))
         {
             remove[i] = 1;
             ++k.intoWalls;

@@ -29,8 +29,8 @@ template<int D, class Kernel, class Diffusion, class Laminar, class Artificial>
 class RateEvaluatorFor final : public RateEvaluator<D>
 {
 public:
-    explicit RateEvaluatorFor(FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces)
-        : forces_(forces)
+    RateEvaluatorFor(FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces, bool explicitDrag)
+        : forces_(forces), explicitDrag_(explicitDrag)
     {}
 
     void evaluate(System<D>& sys) const override
@@ -44,7 +44,7 @@ public:
         if (sys.hasSoil())
         {
             interpolateSoil(sys, kernel);
-            addDrag(sys);
+            if (explicitDrag_) addDrag(sys); // else the integrator applies it (DragIntegration::exact)
         }
     }
     double W(double r) const override { return forces_.kernel.W(r); }
@@ -52,6 +52,7 @@ public:
 
 private:
     FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces_;
+    bool explicitDrag_;
 
     static void updateFluidPressure(System<D>& sys)
     {
@@ -90,10 +91,10 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
                                  : ArtificialV(NoArtificialViscosity{});
 
     return std::visit(
-        [](auto k, auto d, auto l, auto a) -> std::unique_ptr<RateEvaluator<D>> {
+        [&](auto k, auto d, auto l, auto a) -> std::unique_ptr<RateEvaluator<D>> {
             using F = FluidForces<D, decltype(k), decltype(d), decltype(l), decltype(a)>;
             return std::make_unique<RateEvaluatorFor<D, decltype(k), decltype(d), decltype(l), decltype(a)>>(
-                F{k, d, l, a});
+                F{k, d, l, a}, s.drag == DragIntegration::explicitEuler);
         },
         kernel, diffusion, laminar, artificial);
 }

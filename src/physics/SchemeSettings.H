@@ -7,6 +7,9 @@ namespace seep {
 
 enum class DiffusionType { none, molteniColagrossi, fourtakas };
 enum class TimeScheme { symplectic };
+// explicit: the drag is one more acceleration (time step limited by maxDragCo);
+// exact: integrated per particle over each step as a decay (SymplecticIntegrator.H), no limit.
+enum class DragIntegration { explicitEuler, exact };
 
 struct SchemeSettings
 {
@@ -17,6 +20,7 @@ struct SchemeSettings
     bool laminarViscosity = true;
     double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
     TimeScheme timeScheme = TimeScheme::symplectic;
+    DragIntegration drag = DragIntegration::explicitEuler;
 };
 
 } // namespace seep

@@ -4,16 +4,33 @@
 //   corrector: v' = v + dt a(*), x' = x + dt (v + v')/2,
 //              rho' = rho (2 - eps)/(2 + eps), eps = -drho(*)/rho* dt
 // Buffer particles are not integrated: they move with their imposed velocity.
+// With the drag integrated exactly (exactDrag; a(n) then leaves the drag out), each velocity
+// update solves dv/dt = a - lambda v over its interval tau with a and the drag decay rate lambda
+// (SoilCoupling.H: dragRate, taken at the state the rates were evaluated at) held fixed:
+//   v(tau) = v e^(-lambda tau) + a (1 - e^(-lambda tau)) / lambda,
+// stable for any lambda tau, the same steady balance a = lambda v as the explicit drag, and the
+// explicit update where lambda tau is small.
 #pragma once
 
+#include "SoilCoupling.H"
 #include "System.H"
+
+#include <cmath>
 
 namespace seep {
 
 template<int D>
+inline Vec<D> decayingVelocity(const Vec<D>& v, const Vec<D>& a, double lambda, double tau)
+{
+    const double x = lambda * tau;
+    if (x < 1e-12) return v + tau * a;
+    return std::exp(-x) * v + (-std::expm1(-x) / lambda) * a;
+}
+
+template<int D>
 struct SymplecticIntegrator
 {
-    static void predict(System<D>& sys, double dt)
+    static void predict(System<D>& sys, double dt, bool exactDrag)
     {
         auto& f = sys.fluid;
         const long n = long(f.size());
@@ -26,12 +43,13 @@ struct SymplecticIntegrator
             f.rho0[i] = f.rho[i];
             f.x[i] += half * f.v[i];
             if (f.kind[i] != Kind::fluid) continue;
-            f.v[i] += half * f.dvdt[i];
+            f.v[i] = exactDrag ? decayingVelocity(f.v[i], f.dvdt[i], dragRate(f, std::size_t(i)), half)
+                               : Vec<D>(f.v[i] + half * f.dvdt[i]);
             f.rho[i] += half * f.drhodt[i];
         }
     }
 
-    static void correct(System<D>& sys, double dt)
+    static void correct(System<D>& sys, double dt, bool exactDrag)
     {
         auto& f = sys.fluid;
         const long n = long(f.size());
@@ -44,7 +62,8 @@ struct SymplecticIntegrator
                 continue;
             }
             const double eps = -f.drhodt[i] / f.rho[i] * dt;
-            f.v[i] = f.v0[i] + dt * f.dvdt[i];
+            f.v[i] = exactDrag ? decayingVelocity(f.v0[i], f.dvdt[i], dragRate(f, std::size_t(i)), dt)
+                               : Vec<D>(f.v0[i] + dt * f.dvdt[i]);
             f.x[i] = f.x0[i] + 0.5 * dt * (f.v0[i] + f.v[i]);
             f.rho[i] = f.rho0[i] * (2.0 - eps) / (2.0 + eps);
         }

@@ -4,7 +4,7 @@
 //   force    C sqrt(h / max|dv_a/dt|)
 //   viscous  C h^2 rho0 / mu                  laminar viscosity only
 //   drag     C / max lambda_a,  lambda_a = S_a (mu/(k rho_a) + 2 beta |v_a|): the decay rate of the
-//            explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases only
+//            explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only
 #pragma once
 
 #include "SoilCoupling.H"
@@ -42,7 +42,7 @@ public:
 };
 
 template<int D>
-TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& c, bool laminar)
+TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& c, bool laminar, bool explicitDrag)
 {
     const auto& f = sys.fluid;
     const auto& eos = sys.constants.eos;
@@ -60,7 +60,7 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
         cvMax = std::max(cvMax, eos.c0 * std::pow(f.rho[i] / eos.rho0, soundExp) + speed);
         aMax = std::max(aMax, f.dvdt[i].norm());
         if (!std::isfinite(f.dvdt[i].squaredNorm())) bad = i;
-        if (sys.hasSoil())
+        if (sys.hasSoil() && explicitDrag)
             lambdaMax = std::max(lambdaMax, f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] +
                                                                  2.0 * f.dragQuadratic[i] * speed));
     }

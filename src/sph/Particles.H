@@ -26,6 +26,7 @@ struct FluidParticles
     // rates of the current evaluation
     std::vector<Vec<D>> dvdt;
     std::vector<double> drhodt;
+    std::vector<char> isolated; // no fluid or wall particle within the support (a droplet in air)
     // state at the start of the step (the integrator's predictor/corrector needs it)
     std::vector<Vec<D>> x0, v0;
     std::vector<double> rho0;
@@ -52,6 +53,7 @@ struct FluidParticles
         const std::size_t n = x.size();
         dvdt.resize(n, Vec<D>::Zero());
         drhodt.resize(n, 0.0);
+        isolated.resize(n, 0);
         x0.resize(n, Vec<D>::Zero());
         v0.resize(n, Vec<D>::Zero());
         rho0.resize(n, 0.0);
@@ -82,7 +84,7 @@ private:
     {
         x[to] = x[from]; v[to] = v[from]; rho[to] = rho[from]; p[to] = p[from];
         mass[to] = mass[from]; kind[to] = kind[from]; id[to] = id[from];
-        dvdt[to] = dvdt[from]; drhodt[to] = drhodt[from];
+        dvdt[to] = dvdt[from]; drhodt[to] = drhodt[from]; isolated[to] = isolated[from];
         x0[to] = x0[from]; v0[to] = v0[from]; rho0[to] = rho0[from];
         soilShepard[to] = soilShepard[from]; porosity[to] = porosity[from];
         dragLinear[to] = dragLinear[from]; dragQuadratic[to] = dragQuadratic[from];

@@ -64,6 +64,17 @@ public:
 
     std::string log(const std::string& app) const { return readText(dir_ / ("log." + app)); }
 
+    // The last line of log.APP that starts with `prefix` (e.g. seepSphFoam's final "Buffers:"
+    // counts), empty if none.
+    std::string lastLogLine(const std::string& app, const std::string& prefix) const
+    {
+        std::istringstream in(log(app));
+        std::string line, last;
+        while (std::getline(in, line))
+            if (line.rfind(prefix, 0) == 0) last = line;
+        return last;
+    }
+
     static std::string readText(const fs::path& file)
     {
         std::ifstream in(file);

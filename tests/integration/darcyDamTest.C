@@ -53,5 +53,7 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_LT(CaseRun::mean(distance, 1, 90.0, 120.0), 0.25);
 
     // No water through the base or out of the domain.
-    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);
+    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+              std::string::npos)
+        << c.lastLogLine("seepSphFoam", "Buffers:");
 }

@@ -68,5 +68,7 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
         EXPECT_LT(rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
                   0.25)
             << "at t = " << t << " s";
-    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);
+    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+              std::string::npos)
+        << c.lastLogLine("seepSphFoam", "Buffers:");
 }

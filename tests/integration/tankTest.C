@@ -57,5 +57,56 @@ TEST(HydrostaticTank, PressureAndRest)
     double kBefore = 0.0;
     for (const char* t : {"1", "2", "3", "4"}) kBefore = std::max(kBefore, kinetic(t));
     EXPECT_LE(kinetic("5"), kBefore);
-    EXPECT_NE(c.log("seepSphFoam").find("left the domain 0  into walls 0"), std::string::npos);
+    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+              std::string::npos)
+        << c.lastLogLine("seepSphFoam", "Buffers:");
+}
+
+// The same tank held for 60 s at dp = 0.1 m (10 particles deep): nothing may drift, creep or
+// grow over the 24 000 acoustic periods 4H/c0 of the run.
+TEST(HydrostaticTank, HeldForSixtySeconds)
+{
+    const double dp = 0.1, H = 1.0, g = 9.81, rho0 = 1000.0, c0 = 40.0;
+    CaseRun c("tutorials/hydrostatic/tank", "tank60");
+    c.append("system/blockParticlesDict", "dp 0.1;");
+    c.append("system/controlDict", "endTime 60;\nwriteInterval 10;\nlogInterval 100000;");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+
+    // Pressure over the last 10 s within rho0 g dp / 2 of hydrostatic (as above).
+    const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
+    const double ys[] = {0.05, 0.5, 0.9};
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(CaseRun::mean(p, std::size_t(i + 1), 50.0, 60.0), rho0 * g * (H - ys[i]), 0.5 * rho0 * g * dp)
+            << "probe at y = " << ys[i];
+
+    // Every 10 s: density within the hydrostatic range g H / c0^2 (0.61 %) plus half of it again
+    // for the acoustic ringing; no speed above 5 % of sqrt(g H), and the kinetic energy after the
+    // start's settling (10 s) never above its value then. Measured on 2026-12-14: pressure +200,
+    // +89, +95 Pa; density 0.59 %; vmax 1.3 % of sqrt(g H) at 10 s, 0.01 % at 60 s; kinetic energy
+    // down by five orders from 10 to 60 s (at dp = 0.05 m: +186, +66, +30 Pa, four orders).
+    double k10 = 0.0;
+    for (int t = 10; t <= 60; t += 10)
+    {
+        const std::string time = std::to_string(t);
+        const auto U = readVectorField(c.dir() / time / "U");
+        const auto rho = readScalarField(c.dir() / time / "rho");
+        const auto type = readLabelField(c.dir() / time / "type");
+        double k = 0.0, vmax = 0.0, deviation = 0.0;
+        for (std::size_t i = 0; i < U.size(); ++i)
+        {
+            if (type[i] != 0) continue;
+            const double v2 = U[i][0] * U[i][0] + U[i][1] * U[i][1];
+            k += 0.5 * v2;
+            vmax = std::max(vmax, std::sqrt(v2));
+            deviation = std::max(deviation, std::abs(rho[i] / rho0 - 1.0));
+        }
+        if (t == 10) k10 = k;
+        EXPECT_LT(deviation, 1.5 * g * H / (c0 * c0)) << "t = " << t;
+        EXPECT_LT(vmax, 0.05 * std::sqrt(g * H)) << "t = " << t;
+        EXPECT_LE(k, k10) << "t = " << t;
+    }
+    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+              std::string::npos)
+        << c.lastLogLine("seepSphFoam", "Buffers:");
 }

@@ -49,7 +49,8 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
               << "Particles: fluid " << c.fluid << "  inlet " << c.inlet << "  outlet " << c.outlet << "  wall "
               << sys.wall.size() << "  soil " << sys.soil.size() << "\n"
               << "Buffers: particles released " << k.emitted << "  removed at the far end " << k.removed
-              << "  left the domain " << k.lost << "  into walls " << k.intoWalls << '\n'
+              << "  left the domain " << k.lost << "  into walls " << k.intoWalls << "  kept out of walls "
+              << k.keptOutOfWalls << '\n'
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"
               << std::defaultfloat << std::setprecision(6);

@@ -6,6 +6,7 @@
 #include "Arguments.H"
 #include "RunLog.H"
 #include "SolverCase.H"
+#include "Droplets.H"
 #include "SymplecticIntegrator.H"
 
 #include <iostream>
@@ -20,6 +21,7 @@ int run(const Arguments& args)
     System<2>& sys = c.sys;
     const auto& controls = c.controls;
     const bool laminar = c.settings.schemes.laminarViscosity;
+    const bool exactDrag = c.settings.schemes.drag == DragIntegration::exact;
 
     std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
               << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
@@ -35,7 +37,7 @@ int run(const Arguments& args)
     while (c.time < controls.endTime - tiny)
     {
         c.rates->evaluate(sys);
-        TimeStepChoice choice = selectTimeStep(sys, controls.timeStep, laminar);
+        TimeStepChoice choice = selectTimeStep(sys, controls.timeStep, laminar, !exactDrag);
         const double nextWrite = c.nextWriteTime();
         bool writeNow = false;
         if (c.time + choice.dt >= nextWrite - tiny)
@@ -46,9 +48,10 @@ int run(const Arguments& args)
         else if (c.time + 1.5 * choice.dt > nextWrite)
             choice.dt = 0.5 * (nextWrite - c.time); // two even steps instead of a sliver
 
-        SymplecticIntegrator<2>::predict(sys, choice.dt);
+        SymplecticIntegrator<2>::predict(sys, choice.dt, exactDrag);
         c.rates->evaluate(sys);
-        SymplecticIntegrator<2>::correct(sys, choice.dt);
+        SymplecticIntegrator<2>::correct(sys, choice.dt, exactDrag);
+        restoreDropletDensity(sys);
         exchangeWithBuffers(sys);
 
         c.time = writeNow ? nextWrite : c.time + choice.dt;

@@ -1,0 +1,23 @@
+// A water particle with no fluid or wall particle within its support is a droplet in air: at
+// atmospheric pressure, so at the rest density. Continuity alone keeps the density it had when it
+// left: a particle that leaves a wall loses the wall's share of its kernel on the way, so its
+// density drops by up to a half (measured in the dam break, tutorials/damBreak at dp = 0.05 m:
+// four splash particles thrown off the tank's lid flew on at rho = 588 kg/m3, i.e. a tension of
+// -0.97 B, which they would have brought back into the water they fell into).
+#pragma once
+
+#include "System.H"
+
+namespace seep {
+
+// After a step: droplets that the last rate evaluation found alone return to rho0 (p = 0).
+template<int D>
+void restoreDropletDensity(System<D>& sys)
+{
+    auto& f = sys.fluid;
+    const double rho0 = sys.constants.eos.rho0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.kind[i] == Kind::fluid && f.isolated[i]) f.rho[i] = rho0;
+}
+
+} // namespace seep

@@ -1,0 +1,62 @@
+// Fine sand (tutorials/seepage/fineSoilColumn: D50 = 0.2 mm, i = 1 over L = 0.5 m): the drag
+// decay rate nu/k = 7500 1/s limits an explicit step to 6.7e-5 s, 5.6 times below the CFL step.
+// Integrated exactly per particle (dragIntegration exact) the run is stable at the CFL step and
+// gives the explicit scheme's answer.
+#include "CaseRun.H"
+#include "DragLaw.H"
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+long steps(const CaseRun& c)
+{
+    const std::string end = c.lastLogLine("seepSphFoam", "End of run");
+    return std::stol(end.substr(end.find("after ") + 6));
+}
+
+double discharge(const CaseRun& c) // mean of the three sections over 0.5-1 s (settled: 4 time constants)
+{
+    const auto q = CaseRun::readTable(c.dir() / "postProcessing/discharge/0/sectionFlow.dat");
+    return (CaseRun::mean(q, 1, 0.5, 1.0) + CaseRun::mean(q, 2, 0.5, 1.0) + CaseRun::mean(q, 3, 0.5, 1.0)) / 3.0;
+}
+
+} // namespace
+
+TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
+{
+    CaseRun exact("tutorials/seepage/fineSoilColumn", "fineSoilExact");
+    ASSERT_EQ(exact.run("blockParticles"), 0) << exact.log("blockParticles");
+    ASSERT_EQ(exact.run("seepSphFoam"), 0) << exact.log("seepSphFoam");
+    CaseRun explicitDrag("tutorials/seepage/fineSoilColumn", "fineSoilExplicit");
+    explicitDrag.append("system/sphSchemes", "dragIntegration explicit;");
+    ASSERT_EQ(explicitDrag.run("blockParticles"), 0) << explicitDrag.log("blockParticles");
+    ASSERT_EQ(explicitDrag.run("seepSphFoam"), 0) << explicitDrag.log("seepSphFoam");
+
+    // The exact run takes the CFL step (0.2 h / c0 = 3.75e-4 s: 2667 steps for 1 s plus the
+    // writes' shortened steps), the explicit one the drag limit's (measured 2740 and 15202 steps).
+    EXPECT_LT(steps(exact), 3000);
+    EXPECT_GT(steps(explicitDrag), 4 * steps(exact));
+    EXPECT_NE(exact.log("seepSphFoam").find("limited by courant"), std::string::npos);
+    EXPECT_NE(explicitDrag.log("seepSphFoam").find("limited by drag"), std::string::npos);
+
+    // Same steady discharge: the two differ only in how the drag decays within a step, and at a
+    // steady state both balance a = lambda v exactly. Tolerance 0.5 %, the section sampling's noise
+    // over 0.5 s (measured difference 0.01 %).
+    const double qExact = discharge(exact), qExplicit = discharge(explicitDrag);
+    EXPECT_NEAR(qExact, qExplicit, 0.005 * qExplicit);
+
+    // Against the analytic Ergun balance (Kozeny-Carman k, q = 1.30e-3 m2/s). Both runs are 9.4 %
+    // low (measured): the buffered SPH column loses head at its ends over about a kernel
+    // support, a deficit of order h/L (SoilColumn: 3.8 % at L/h = 27; here L/h = 6.7). Bound 15 %.
+    const double k = kozenyCarman(0.5, 2e-4);
+    const DragCoefficients drag{1e-3 / k, ergunBeta(k, 0.5)};
+    const double expected = 1.0 * balancedDarcySpeed(drag, 1000.0, 1000.0 * 9.81 * 1.0);
+    EXPECT_NEAR(expected, 1.30e-3, 0.01e-3);
+    EXPECT_NEAR(qExact, expected, 0.15 * expected);
+    for (const CaseRun* c : {&exact, &explicitDrag})
+        EXPECT_NE(c->lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+                  std::string::npos)
+            << c->lastLogLine("seepSphFoam", "Buffers:");
+}
