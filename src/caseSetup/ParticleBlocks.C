@@ -60,17 +60,37 @@ void requireMultiple(const Dictionary& b, const char* key, double length, double
 
 OpenBoundary readOpenBoundary(const std::string& name, const Dictionary& b, double dp, int defaultLayers)
 {
-    b.checkKeywords({"type", "plane", "direction", "level", "layers", "base", "top"});
+    b.checkKeywords({"type", "plane", "direction", "level", "levelTable", "layers", "base", "top"});
     OpenBoundary o;
     o.name = name;
     o.kind = b.get<std::string>("type") == "inlet" ? Kind::inlet : Kind::outlet;
     o.plane = b.get<double>("plane");
     o.direction = b.getOrDefault<double>("direction", 1.0);
     if (o.direction != 1.0 && o.direction != -1.0) b.fail("direction", "direction is +1 or -1 (along x)");
-    o.level = b.get<double>("level");
     o.base = b.getOrDefault<double>("base", 0.0);
-    if (!(o.level > o.base)) b.fail("level", "level must lie above base");
-    o.top = b.getOrDefault<double>("top", o.level);
+    double highest;
+    if (b.found("levelTable"))
+    {
+        if (b.found("level")) b.fail("level", "give either level (constant) or levelTable ((time level) ...), not both");
+        for (const auto& row : b.getVectorList("levelTable", 2))
+        {
+            if (!o.levelTable.empty() && !(row[0] > o.levelTable.back().first))
+                b.fail("levelTable", "the times of levelTable must increase");
+            if (!(row[1] > o.base)) b.fail("levelTable", "every level of levelTable must lie above base");
+            o.levelTable.emplace_back(row[0], row[1]);
+        }
+        if (o.levelTable.empty()) b.fail("levelTable", "levelTable needs at least one (time level) pair");
+        o.level = o.levelTable.front().second;
+        highest = o.level;
+        for (const auto& [t, l] : o.levelTable) highest = std::max(highest, l);
+    }
+    else
+    {
+        o.level = b.get<double>("level");
+        if (!(o.level > o.base)) b.fail("level", "level must lie above base");
+        highest = o.level;
+    }
+    o.top = b.getOrDefault<double>("top", highest);
     if (!(o.top > o.base)) b.fail("top", "top must lie above base");
     o.layers = b.getOrDefault<int>("layers", defaultLayers);
     if (o.layers < defaultLayers)

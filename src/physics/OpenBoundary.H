@@ -18,6 +18,9 @@
 // buffer depth behind, with a lattice that wrapped round when drawn back, put particles on top of
 // each other at the plane and pushed 144 into the base. This design: reservoir level 9.95-10.00 m,
 // inflow 118.5 m2 against outflow 114.8 m2 in 120 s, none into walls.)
+// A level that varies in time (`levelTable`, e.g. a rapid drawdown) is set at the start of each
+// step: the buffer's pressure follows it, rows above it are no longer refilled, so the water above
+// it drains back through the plane and out at the buffer's far end.
 // Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
 // -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
 // and in the log and flowRate, inflow counts at inlets and outflow at outlets.
@@ -28,6 +31,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace seep {
 
@@ -37,13 +42,28 @@ struct OpenBoundary
     Kind kind = Kind::inlet;
     double plane = 0.0;     // x of the plane
     double direction = 1.0; // flow direction along x
-    double level = 0.0;     // free-surface height held (y)
+    double level = 0.0;     // free-surface height held (y) now
+    // (time, level) pairs when the level varies: linear between them, constant beyond the ends
+    std::vector<std::pair<double, double>> levelTable;
     double base = 0.0;      // y of the bottom of the buffer
     double top = 0.0;       // y above which the buffer holds no particles (a lid), >= base
     int layers = 4;
     double dp = 0.1;
 
     double depth() const { return layers * dp; }
+    double levelAt(double t) const
+    {
+        if (levelTable.empty()) return level;
+        if (t <= levelTable.front().first) return levelTable.front().second;
+        for (std::size_t k = 1; k < levelTable.size(); ++k)
+            if (t < levelTable[k].first)
+            {
+                const auto& [t0, l0] = levelTable[k - 1];
+                const auto& [t1, l1] = levelTable[k];
+                return l0 + (l1 - l0) * (t - t0) / (t1 - t0);
+            }
+        return levelTable.back().second;
+    }
     // The buffer's lattice rows: heights base + (r + 1/2) dp up to the level (or the lid).
     int rows() const { return int(std::lround((std::min(level, top) - base) / dp)); }
     double rowHeight(int r) const { return base + (r + 0.5) * dp; }

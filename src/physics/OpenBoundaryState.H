@@ -28,6 +28,13 @@ double waterVelocityX(const System<D>& sys, const Kernel& kernel, const Vec<D>& 
     return sumVW > 0.1 ? sumUW / sumVW : 0.0;
 }
 
+// The levels that vary in time (levelTable), for the step that starts at `time`.
+template<int D>
+void setBoundaryLevels(System<D>& sys, double time)
+{
+    for (OpenBoundary& b : sys.boundaries) b.level = b.levelAt(time);
+}
+
 // Buffer particles: hydrostatic pressure of the level held, and the water's velocity along x at
 // the plane, at the particle's height. Sampling at one place, not at each particle's mirror
 // point, moves every particle of a row alike, so a row stays a regular lattice (refillBuffer).

@@ -52,11 +52,13 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     c.zoneName = dam.zone->name;
     SeepageProblem& p = c.problem;
     p.L = dam.box.upper[0] - dam.box.lower[0];
+    // A level that varies (levelTable) is taken at its first entry: the steady state that a run
+    // such as a drawdown starts from (OpenBoundary::level holds it).
     p.H1 = inlet->level - c.y0;
     p.H2 = std::max(0.0, outlet->level - c.y0);
     if (!(p.L > 0.0)) failIn(dam.name, "box", "soil block '" + dam.name + "' has no width");
     if (!(p.H1 > p.H2))
-        failIn(inlet->name, "level", "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
+        failIn(inlet->name, inlet->levelTable.empty() ? "level" : "levelTable", "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
                               ") for water to seep through the dam");
     if (p.H1 > c.top + 1e-9 * c.top)
         failIn(inlet->name, "level", "the inlet level overtops soil block '" + dam.name + "' (top at y = " +

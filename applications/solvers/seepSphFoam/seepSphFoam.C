@@ -36,6 +36,7 @@ int run(const Arguments& args)
     const double tiny = 1e-12 * std::max(1.0, controls.endTime);
     while (c.time < controls.endTime - tiny)
     {
+        setBoundaryLevels(sys, c.time);
         c.rates->evaluate(sys);
         TimeStepChoice choice = selectTimeStep(sys, controls.timeStep, laminar, !exactDrag);
         const double nextWrite = c.nextWriteTime();

@@ -1,0 +1,93 @@
+// Rapid drawdown (tutorials/seepage/rapidDrawdown at dp = 0.5 m): the Darcy dam starts from its
+// steady seepage under a 10 m reservoir; from 2 to 6 s the inlet's level falls to the tail water's
+// 2 m. The reservoir must empty through the inlet, follow the level, and the dam drain out of both
+// faces, with every particle accounted for.
+#include "CaseRun.H"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+double waterVolume(const CaseRun& c, const std::string& time) // rest volume m/rho0 of the water
+{
+    const auto type = readLabelField(c.dir() / time / "type");
+    const auto mass = readScalarField(c.dir() / time / "mass");
+    double v = 0.0;
+    for (std::size_t i = 0; i < type.size(); ++i)
+        if (type[i] == 0) v += mass[i] / 1000.0;
+    return v;
+}
+
+// Mean of the surface heights with x0 < x < x1 at the first freeSurface output at or after t.
+double meanSurface(const CaseRun& c, double t, double x0, double x1, double* lowest = nullptr)
+{
+    fs::path file;
+    double best = 1e30;
+    for (const auto& e : fs::directory_iterator(c.dir() / "postProcessing/freeSurface"))
+    {
+        const double te = std::stod(e.path().filename().string());
+        if (te >= t - 1e-9 && te < best) { best = te; file = e.path() / "freeSurface.xy"; }
+    }
+    double sum = 0.0, low = 1e30;
+    int n = 0;
+    for (const auto& row : CaseRun::readTable(file))
+        if (row[0] > x0 && row[0] < x1) { sum += row[1]; low = std::min(low, row[1]); ++n; }
+    if (lowest) *lowest = low;
+    return n ? sum / n : std::nan("");
+}
+
+} // namespace
+
+TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
+{
+    const double dp = 0.5;
+    CaseRun c("tutorials/seepage/rapidDrawdown", "rapidDrawdown");
+    c.append("system/blockParticlesDict", "dp 0.5;");
+    c.append("system/controlDict", "writeInterval 10;\nlogInterval 100000;");
+    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
+    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+
+    // Every particle accounted for: the water in the domain changed by exactly the volume counted
+    // in through the inlet less that counted out (both negative-signed here: the reservoir drains
+    // back through the inlet). Measured: 119.75 -> 38.25 m2, -64.75 - 16.75 m2.
+    const std::string volumes = c.lastLogLine("seepSphFoam", "Volume (per unit width)");
+    double in = 0.0, out = 0.0;
+    ASSERT_EQ(std::sscanf(volumes.c_str(), "Volume (per unit width) in through inlets %lf m2, out through outlets %lf", &in, &out), 2)
+        << volumes;
+    EXPECT_NEAR(waterVolume(c, "60") - waterVolume(c, "0"), in - out, 1e-6);
+    EXPECT_LT(in, -40.0) << "the reservoir (8 m x 7 m above the tail water) must have drained through the inlet";
+
+    // The reservoir follows the level: from 20 s on its surface (x from -6 to -1 m) within dp of
+    // 2 m (measured 1.95 to 2.05 m; 1.64 m at 10 s, the undershoot of the emptying).
+    for (double t : {20.0, 30.0, 40.0, 50.0, 60.0})
+        EXPECT_NEAR(meanSurface(c, t, -6.0, -1.0), 2.0, dp) << "t = " << t;
+
+    // The dam drains: its mean surface falls between successive outputs from 10 s on (measured
+    // 8.00, 6.99, 6.04, 5.16, 4.35, 3.64 m at 10 ... 60 s) and never below the tail water less
+    // dp/2 (lowest 2.44 m at 60 s).
+    double previous = 1e30;
+    for (double t : {10.0, 20.0, 30.0, 40.0, 50.0, 60.0})
+    {
+        double lowest = 0.0;
+        const double s = meanSurface(c, t, 0.0, 5.0, &lowest);
+        EXPECT_LT(s, previous) << "t = " << t;
+        EXPECT_GT(lowest, 2.0 - 0.5 * dp) << "t = " << t;
+        previous = s;
+    }
+    // ... out of both faces, the two now at the same 2 m: back into the reservoir at x = 0.5 m,
+    // on to the tail water at x = 4.5 m, alike within 20 % (measured -0.163 and +0.163 m2/s,
+    // 20-60 s means).
+    const auto q = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    const double qUp = CaseRun::mean(q, 1, 20.0, 60.0), qDown = CaseRun::mean(q, 3, 20.0, 60.0);
+    EXPECT_LT(qUp, 0.0);
+    EXPECT_GT(qDown, 0.0);
+    EXPECT_NEAR(-qUp, qDown, 0.2 * qDown);
+    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
+              std::string::npos)
+        << c.lastLogLine("seepSphFoam", "Buffers:");
+}
