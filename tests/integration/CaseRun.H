@@ -64,6 +64,24 @@ public:
 
     std::string log(const std::string& app) const { return readText(dir_ / ("log." + app)); }
 
+    // seepSphFoam's final counts: nothing left the domain, nothing was removed inside a wall or
+    // had to be put back out of one.
+    ::testing::AssertionResult nothingLost() const
+    {
+        const std::string counts = lastLogLine("seepSphFoam", "Buffers:");
+        if (counts.find("left the domain 0  into walls 0  kept out of walls 0") != std::string::npos)
+            return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "final counts: " << counts;
+    }
+
+    // Runs the applications in order and stops at the first that fails; its log is the message.
+    ::testing::AssertionResult runs(std::initializer_list<const char*> apps) const
+    {
+        for (const char* app : apps)
+            if (run(app) != 0) return ::testing::AssertionFailure() << app << " failed:\n" << log(app);
+        return ::testing::AssertionSuccess();
+    }
+
     // The last line of log.APP that starts with `prefix` (e.g. seepSphFoam's final "Buffers:"
     // counts), empty if none.
     std::string lastLogLine(const std::string& app, const std::string& prefix) const

@@ -57,8 +57,7 @@ TEST(DamBreak, FrontWallsDensityAndEnergy)
     const double dp = 0.05, a = 1.0, H = 2.0, g = 9.81, c0 = 50.0, rho0 = 1000.0;
     CaseRun c("tutorials/damBreak", "damBreak");
     c.append("system/blockParticlesDict", "dp 0.05;");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
     const auto states = writtenStates(c.dir());
     ASSERT_GE(states.size(), 30u);
     const auto mm = CaseRun::readTable(fs::path(SEEPSPH_SOURCE_DIR) / "tutorials/damBreak/martinMoyce.dat");
@@ -83,7 +82,7 @@ TEST(DamBreak, FrontWallsDensityAndEnergy)
         // less 5 % (the two sizes of Martin and Moyce's n^2 = 2 series differ by about 4 %), at most
         // 20 % ahead of it (the experiment's gate took a finite time to lift: computations without
         // it run 5-15 % ahead), and never past Ritter's frictionless front x/a = 1 + 2T.
-        // Measured on 2026-12-14: +13 % at T = 0.89, +12 % at T = 2.0, +9 % at T = 2.7.
+        // Measured on 2026-12-14: +12 % at T = 0.89, +15 % at 1.33, +11 % at 2.21, +9 % at 2.66.
         if (T >= 0.8 && T <= 3.0)
         {
             const double measured = interpolate(mm, T);

@@ -13,9 +13,7 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     CaseRun c("tutorials/seepage/rectangularDamDarcy", "darcyDam");
     c.append("system/blockParticlesDict", "dp 0.5;");
     c.append("system/controlDict", "endTime 120;\nwriteInterval 10;\nlogInterval 10000;");
-    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam"); // for referenceError
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"})); // for referenceError
 
     const double charny = 0.1 * (10.0 * 10.0 - 2.0 * 2.0) / (2.0 * 5.0);
     ASSERT_DOUBLE_EQ(charny, 0.96);
@@ -53,7 +51,5 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_LT(CaseRun::mean(distance, 1, 90.0, 120.0), 0.25);
 
     // No water through the base or out of the domain.
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }

@@ -48,9 +48,7 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
     CaseRun c("tutorials/seepage/rapidDrawdown", "rapidDrawdown");
     c.append("system/blockParticlesDict", "dp 0.5;");
     c.append("system/controlDict", "writeInterval 10;\nlogInterval 100000;");
-    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
 
     // Every particle accounted for: the water in the domain changed by exactly the volume counted
     // in through the inlet less that counted out (both negative-signed here: the reservoir drains
@@ -87,7 +85,5 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
     EXPECT_LT(qUp, 0.0);
     EXPECT_GT(qDown, 0.0);
     EXPECT_NEAR(-qUp, qDown, 0.2 * qDown);
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }

@@ -27,12 +27,10 @@ double discharge(const CaseRun& c) // mean of the three sections over 0.5-1 s (s
 TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
 {
     CaseRun exact("tutorials/seepage/fineSoilColumn", "fineSoilExact");
-    ASSERT_EQ(exact.run("blockParticles"), 0) << exact.log("blockParticles");
-    ASSERT_EQ(exact.run("seepSphFoam"), 0) << exact.log("seepSphFoam");
+    ASSERT_TRUE(exact.runs({"blockParticles", "seepSphFoam"}));
     CaseRun explicitDrag("tutorials/seepage/fineSoilColumn", "fineSoilExplicit");
     explicitDrag.append("system/sphSchemes", "dragIntegration explicit;");
-    ASSERT_EQ(explicitDrag.run("blockParticles"), 0) << explicitDrag.log("blockParticles");
-    ASSERT_EQ(explicitDrag.run("seepSphFoam"), 0) << explicitDrag.log("seepSphFoam");
+    ASSERT_TRUE(explicitDrag.runs({"blockParticles", "seepSphFoam"}));
 
     // The exact run takes the CFL step (0.2 h / c0 = 3.75e-4 s: 2667 steps for 1 s plus the
     // writes' shortened steps), the explicit one the drag limit's (measured 2740 and 15202 steps).
@@ -56,7 +54,5 @@ TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
     EXPECT_NEAR(expected, 1.30e-3, 0.01e-3);
     EXPECT_NEAR(qExact, expected, 0.15 * expected);
     for (const CaseRun* c : {&exact, &explicitDrag})
-        EXPECT_NE(c->lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-                  std::string::npos)
-            << c->lastLogLine("seepSphFoam", "Buffers:");
+        EXPECT_TRUE(c->nothingLost());
 }

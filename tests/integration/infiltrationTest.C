@@ -16,8 +16,7 @@ TEST(Infiltration, FrontAndPressureFollowDarcy)
 {
     const double dp = 0.05, K = 0.1, h0 = 1.0, surface = 2.0, rho = 1000.0, g = 9.81;
     CaseRun c("tutorials/seepage/infiltration", "infiltration");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
 
     // Front depth from the water's rest volume below the surface over the 1 m width, within dp/2
     // (a row of 20 particles crossing the surface moves it by dp). Measured: at most 0.016 m off
@@ -55,7 +54,5 @@ TEST(Infiltration, FrontAndPressureFollowDarcy)
         }
     }
     EXPECT_GT(checked, 50);
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }

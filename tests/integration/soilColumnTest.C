@@ -31,8 +31,7 @@ constexpr double rho = 1000.0, g = 9.81, i = 0.25, height = 1.0;
 TEST(SoilColumn, ErgunDischarge)
 {
     CaseRun c("tests/integration/cases/soilColumn", "soilColumnErgun");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
     // D50 = 10 mm, porosity 0.5: k = 3.33e-7 m2, beta = 700 1/m -> q = 0.0571 m2/s
     const double k = kozenyCarman(0.5, 0.01);
     const DragCoefficients drag{1e-3 / k, ergunBeta(k, 0.5)};
@@ -45,8 +44,7 @@ TEST(SoilColumn, DarcyDischarge)
 {
     CaseRun c("tests/integration/cases/soilColumn", "soilColumnDarcy");
     c.append("constant/porousProperties", "zones { column { dragLaw Darcy; K 0.05; porosity 0.5; } }");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
     const double expected = 0.05 * i * height; // Darcy: q = K i b = 0.0125 m2/s
     EXPECT_NEAR(measuredDischarge(c), expected, tolerance * expected);
 }

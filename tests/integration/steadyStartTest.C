@@ -47,9 +47,7 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
     // blockParticles needs the steady solution first, and says so
     ASSERT_NE(c.run("blockParticles"), 0);
     EXPECT_NE(c.log("blockParticles").find("run seepPotentialFoam first"), std::string::npos);
-    ASSERT_EQ(c.run("seepPotentialFoam"), 0) << c.log("seepPotentialFoam");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
 
     // Discharge through the dam from the start: 0-20 s mean of the three sections within 5 % of
     // Charny's 0.96 m2/s (the tolerance of DarcyDam). Measured 0.977 (the dry start's 0.954 is as
@@ -68,7 +66,5 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
         EXPECT_LT(rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
                   0.25)
             << "at t = " << t << " s";
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }

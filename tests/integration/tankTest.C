@@ -10,8 +10,7 @@ TEST(HydrostaticTank, PressureAndRest)
     CaseRun c("tutorials/hydrostatic/tank", "tank");
     c.append("system/blockParticlesDict", "dp 0.04;");
     c.append("system/controlDict", "endTime 5;\nwriteInterval 1;");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
 
     // Probes at y = 0.05, 0.5, 0.9 below the 1 m surface. Mean over the last 2 s: the acoustic
     // oscillation started by the lattice start (period 4H/c0 = 0.1 s) averages out over 20 periods.
@@ -57,9 +56,7 @@ TEST(HydrostaticTank, PressureAndRest)
     double kBefore = 0.0;
     for (const char* t : {"1", "2", "3", "4"}) kBefore = std::max(kBefore, kinetic(t));
     EXPECT_LE(kinetic("5"), kBefore);
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }
 
 // The same tank held for 60 s at dp = 0.1 m (10 particles deep): nothing may drift, creep or
@@ -70,8 +67,7 @@ TEST(HydrostaticTank, HeldForSixtySeconds)
     CaseRun c("tutorials/hydrostatic/tank", "tank60");
     c.append("system/blockParticlesDict", "dp 0.1;");
     c.append("system/controlDict", "endTime 60;\nwriteInterval 10;\nlogInterval 100000;");
-    ASSERT_EQ(c.run("blockParticles"), 0) << c.log("blockParticles");
-    ASSERT_EQ(c.run("seepSphFoam"), 0) << c.log("seepSphFoam");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
 
     // Pressure over the last 10 s within rho0 g dp / 2 of hydrostatic (as above).
     const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
@@ -106,7 +102,5 @@ TEST(HydrostaticTank, HeldForSixtySeconds)
         EXPECT_LT(vmax, 0.05 * std::sqrt(g * H)) << "t = " << t;
         EXPECT_LE(k, k10) << "t = " << t;
     }
-    EXPECT_NE(c.lastLogLine("seepSphFoam", "Buffers:").find("left the domain 0  into walls 0  kept out of walls 0"),
-              std::string::npos)
-        << c.lastLogLine("seepSphFoam", "Buffers:");
+    EXPECT_TRUE(c.nothingLost());
 }
