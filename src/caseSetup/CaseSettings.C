@@ -51,7 +51,7 @@ SchemeSettings readSchemes(const Dictionary& d)
     s.kernel = k == "WendlandC6"   ? KernelType::wendlandC6
                : k == "WendlandC2" ? KernelType::wendlandC2
                                    : KernelType::cubicSpline;
-    s.hOverDp = d.getOrDefault<double>("hByDp", 1.5);
+    s.hOverDp = d.getOrDefault<double>("hByDp", SchemeSettings{}.hOverDp);
     if (!(s.hOverDp >= 0.9 && s.hOverDp <= 4.0))
         d.fail("hByDp", "hByDp must lie between 0.9 and 4 (the kernel support is 2 h)");
     if (d.found("densityDiffusion"))
@@ -62,7 +62,7 @@ SchemeSettings readSchemes(const Dictionary& d)
         s.diffusion = t == "none"                ? DiffusionType::none
                       : t == "MolteniColagrossi" ? DiffusionType::molteniColagrossi
                                                  : DiffusionType::fourtakas;
-        s.delta = dd.getOrDefault<double>("delta", 0.1);
+        s.delta = dd.getOrDefault<double>("delta", SchemeSettings{}.delta);
         if (!(s.delta >= 0.0 && s.delta <= 1.0)) dd.fail("delta", "delta must lie between 0 and 1");
     }
     if (d.found("viscosity"))

@@ -16,7 +16,7 @@ struct SchemeSettings
     KernelType kernel = KernelType::wendlandC6;
     double hOverDp = 1.5;
     DiffusionType diffusion = DiffusionType::fourtakas;
-    double delta = 0.1;
+    double delta = 0.05; // the scheme study of docs/accuracy.md (0.1 made the seepage surface sink)
     bool laminarViscosity = true;
     double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
     TimeScheme timeScheme = TimeScheme::symplectic;

@@ -28,7 +28,7 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_NEAR(q3, q2, 0.02 * charny);
     // Tolerance 5 % of Charny: the buffers lose up to 3 % of the head across their interface
     // (soil column test) and the 50 s mean carries about 2 % of sampling noise. Measured on
-    // 2026-12-14: +1.1 % (docs/accuracy.md: +4.9 % at dp = 1 m, converging with dp).
+    // 2026-12-14: +0.3 % (docs/accuracy.md: the convergence with dp).
     EXPECT_NEAR((q1 + q2 + q3) / 3.0, charny, 0.05 * charny);
 
     // Inflow equals outflow at steady state: particle volumes counted at the inlet and outlet
@@ -46,7 +46,7 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
     EXPECT_GT(exitHeight, 2.0 + 0.5);
 
     // The surface against seepPotentialFoam's (referenceError, 90-120 s mean): RMS over the dam's
-    // width within dp/2 = 0.25 m, the resolution of a Shepard-sum surface. Measured 0.17 m.
+    // width within dp/2 = 0.25 m, the resolution of a Shepard-sum surface. Measured 0.13 m.
     const auto distance = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
     EXPECT_LT(CaseRun::mean(distance, 1, 90.0, 120.0), 0.25);
 

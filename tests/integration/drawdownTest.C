@@ -52,7 +52,7 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
 
     // Every particle accounted for: the water in the domain changed by exactly the volume counted
     // in through the inlet less that counted out (both negative-signed here: the reservoir drains
-    // back through the inlet). Measured: 119.75 -> 38.25 m2, -64.75 - 16.75 m2.
+    // back through the inlet). Measured: 119.75 -> 38.75 m2, -65 - 16 m2.
     const std::string volumes = c.lastLogLine("seepSphFoam", "Volume (per unit width)");
     double in = 0.0, out = 0.0;
     ASSERT_EQ(std::sscanf(volumes.c_str(), "Volume (per unit width) in through inlets %lf m2, out through outlets %lf", &in, &out), 2)
@@ -61,13 +61,13 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
     EXPECT_LT(in, -40.0) << "the reservoir (8 m x 7 m above the tail water) must have drained through the inlet";
 
     // The reservoir follows the level: from 20 s on its surface (x from -6 to -1 m) within dp of
-    // 2 m (measured 1.95 to 2.05 m; 1.64 m at 10 s, the undershoot of the emptying).
+    // 2 m (measured 1.84 to 2.04 m; 1.77 m at 10 s, the undershoot of the emptying).
     for (double t : {20.0, 30.0, 40.0, 50.0, 60.0})
         EXPECT_NEAR(meanSurface(c, t, -6.0, -1.0), 2.0, dp) << "t = " << t;
 
     // The dam drains: its mean surface falls between successive outputs from 10 s on (measured
-    // 8.00, 6.99, 6.04, 5.16, 4.35, 3.64 m at 10 ... 60 s) and never below the tail water less
-    // dp/2 (lowest 2.44 m at 60 s).
+    // 8.00, 7.00, 6.07, 5.19, 4.38, 3.68 m at 10 ... 60 s) and never below the tail water less
+    // dp/2 (lowest 2.53 m at 60 s).
     double previous = 1e30;
     for (double t : {10.0, 20.0, 30.0, 40.0, 50.0, 60.0})
     {
@@ -78,7 +78,7 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
         previous = s;
     }
     // ... out of both faces, the two now at the same 2 m: back into the reservoir at x = 0.5 m,
-    // on to the tail water at x = 4.5 m, alike within 20 % (measured -0.163 and +0.163 m2/s,
+    // on to the tail water at x = 4.5 m, alike within 20 % (measured -0.166 and +0.159 m2/s,
     // 20-60 s means).
     const auto q = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
     const double qUp = CaseRun::mean(q, 1, 20.0, 60.0), qDown = CaseRun::mean(q, 3, 20.0, 60.0);

@@ -32,22 +32,24 @@ TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
     explicitDrag.append("system/sphSchemes", "dragIntegration explicit;");
     ASSERT_TRUE(explicitDrag.runs({"blockParticles", "seepSphFoam"}));
 
-    // The exact run takes the CFL step (0.2 h / c0 = 3.75e-4 s: 2667 steps for 1 s plus the
-    // writes' shortened steps), the explicit one the drag limit's (measured 2740 and 15202 steps).
-    EXPECT_LT(steps(exact), 3000);
+    // The exact run takes the CFL step, 0.2 h / c0 with h = 1.5 dp (3.75e-4 s: 2667 steps for 1 s,
+    // 10 % more allowed for the writes' shortened steps); the explicit one the drag limit's
+    // 0.5 k / nu = 6.7e-5 s, 5.6 times smaller (measured 2740 and 15210 steps).
+    const double cflSteps = 1.0 / (0.2 * 1.5 * 0.05 / 40.0);
+    EXPECT_LT(steps(exact), 1.1 * cflSteps);
     EXPECT_GT(steps(explicitDrag), 4 * steps(exact));
     EXPECT_NE(exact.log("seepSphFoam").find("limited by courant"), std::string::npos);
     EXPECT_NE(explicitDrag.log("seepSphFoam").find("limited by drag"), std::string::npos);
 
     // Same steady discharge: the two differ only in how the drag decays within a step, and at a
     // steady state both balance a = lambda v exactly. Tolerance 0.5 %, the section sampling's noise
-    // over 0.5 s (measured difference 0.01 %).
+    // over 0.5 s (measured difference 0.04 %).
     const double qExact = discharge(exact), qExplicit = discharge(explicitDrag);
     EXPECT_NEAR(qExact, qExplicit, 0.005 * qExplicit);
 
-    // Against the analytic Ergun balance (Kozeny-Carman k, q = 1.30e-3 m2/s). Both runs are 9.4 %
+    // Against the analytic Ergun balance (Kozeny-Carman k, q = 1.30e-3 m2/s). Both runs are 6.2 %
     // low (measured): the buffered SPH column loses head at its ends over about a kernel
-    // support, a deficit of order h/L (SoilColumn: 3.8 % at L/h = 27; here L/h = 6.7). Bound 15 %.
+    // support, a deficit of order h/L (SoilColumn: 4.2 % at L/h = 27; here L/h = 6.7). Bound 15 %.
     const double k = kozenyCarman(0.5, 2e-4);
     const DragCoefficients drag{1e-3 / k, ergunBeta(k, 0.5)};
     const double expected = 1.0 * balancedDarcySpeed(drag, 1000.0, 1000.0 * 9.81 * 1.0);

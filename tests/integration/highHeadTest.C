@@ -19,7 +19,7 @@ TEST(HighHead, DamAt30MetresOfHead)
     ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
 
     // Density at every output within the hydrostatic range plus half of it again for the acoustic
-    // ringing (1.44 %; measured 0.93 % throughout).
+    // ringing (1.44 %; measured 0.94 % at most).
     for (const char* t : {"40", "80", "120", "160", "200", "240"})
     {
         const auto rho = readScalarField(c.dir() / t / "rho");
@@ -31,9 +31,9 @@ TEST(HighHead, DamAt30MetresOfHead)
     }
 
     // Discharge over 200-240 s within 5 % of Charny's K (H1^2 - H2^2) / (2 L) = 2.88 m2/s, the
-    // tolerance of DarcyDam at the same particles per dam width (measured +2.7 %), and the surface
-    // within dp/2 (RMS, referenceError) of seepPotentialFoam's (measured 0.65 m; the 10 m dam at
-    // dp = 0.5 m is 0.18 m off, 0.53 m scaled).
+    // tolerance of DarcyDam at the same particles per dam width (measured +1.0 %), and the surface
+    // within dp/2 (RMS, referenceError) of seepPotentialFoam's (measured 0.55 m; the 10 m dam at
+    // dp = 0.5 m is 0.13 m off, 0.40 m scaled).
     const auto q = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
     const double mean = (CaseRun::mean(q, 1, 200.0, 240.0) + CaseRun::mean(q, 2, 200.0, 240.0) +
                          CaseRun::mean(q, 3, 200.0, 240.0)) / 3.0;

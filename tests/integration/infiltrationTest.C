@@ -36,8 +36,8 @@ TEST(Infiltration, FrontAndPressureFollowDarcy)
 
     // Pressure at 0.25 and 0.5 m depth while the front is at least a kernel support (3 dp) beyond
     // the probe and the layer is not yet gone (2 to 4.5 s): within rho g dp/2 = 245 Pa, the head of
-    // half a spacing by which the surface and the front are located. Measured: within 67 Pa
-    // (0.25 m) and 25 Pa (0.5 m).
+    // half a spacing by which the surface and the front are located. Measured: within 28 Pa
+    // (0.25 m) and 17 Pa (0.5 m).
     const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
     const double depths[] = {0.25, 0.5};
     int checked = 0;

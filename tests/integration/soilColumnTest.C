@@ -21,8 +21,8 @@ double measuredDischarge(const CaseRun& c)
 // = 1.2 % along the column at c0 = 20 m/s), the buffers lose part of the head across their
 // interface (2 to 3 % measured, see OpenBoundaryState.H), and the sampled section flux
 // fluctuates by about 4 % from one 1 s mean to the next, so by about 2 % over 4 s.
-// Measured on 2026-12-14: Ergun -3.5 %, Darcy -3.8 % (sectionFlow from the particles' volumes and
-// velocities; the mean over the whole soil of the particles at 3-6 s reads -2.0 to -5.8 %).
+// Measured on 2026-12-14: Ergun -2.5 %, Darcy -4.2 % (sectionFlow from the particles' volumes and
+// velocities; delta 0.05).
 constexpr double tolerance = 0.05;
 constexpr double rho = 1000.0, g = 9.81, i = 0.25, height = 1.0;
 
