@@ -39,10 +39,10 @@ void setBoundaryLevels(System<D>& sys, double time)
 // the plane, at the particle's height. Sampling at one place, not at each particle's mirror
 // point, moves every particle of a row alike, so a row stays a regular lattice (refillBuffer).
 // At the plane rather than further in: in the Darcy soil column (tests/integration/
-// soilColumnTest.C, 2-20 s means, sectionFlow's former line integral) the discharge was -1.8 % sampled at the plane, -4.7 % at h/2
-// and -6.8 % at h, the further in the more head lost across the buffers (Ergun column: -2.6 %
-// at the plane, -3.7 % at h/2); in the Darcy dam it made no measurable difference (0.924 and
-// 0.926 m2/s over 20-120 s at dp = 0.5 m).
+// soilColumnTest.C, 2-20 s means, measured with sectionFlow's former line integral) the
+// discharge was -1.8 % sampled at the plane, -4.7 % at h/2 and -6.8 % at h, the further in the
+// more head lost across the buffers (Ergun column: -2.6 % at the plane, -3.7 % at h/2); in the
+// Darcy dam it made no measurable difference (0.924 and 0.926 m2/s over 20-120 s, dp = 0.5 m).
 template<int D, class Kernel>
 void imposeBufferState(System<D>& sys, const Kernel& kernel)
 {
