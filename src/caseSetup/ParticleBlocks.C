@@ -284,15 +284,14 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
         else // inlet or outlet buffer
         {
             const OpenBoundary o = readOpenBoundary(name, b, dp, supportLayers(settings));
-            const Kind kind = o.kind;
-            for (double y : lattice(o.base, std::min(o.level, o.top), dp))
+            // the rows that refillBuffer (OpenBoundaryState.H) keeps full during the run
+            for (int r = 0; r < o.rows(); ++r)
                 for (int k = 0; k < o.layers; ++k)
                 {
-                    const double s = (double(k) + 0.5) * dp;
-                    const double x = o.plane + (kind == Kind::inlet ? -s : s) * o.direction;
+                    const double y = o.rowHeight(r), x = o.xAt(-(double(k) + 0.5) * dp);
                     double p, rho;
                     hydrostatic(o.level, y, p, rho);
-                    t.add({x, y, 0.0}, {0.0, 0.0, 0.0}, p, rho, fluidMass, 1.0, long(kind), id++, -1);
+                    t.add({x, y, 0.0}, {0.0, 0.0, 0.0}, p, rho, fluidMass, 1.0, long(o.kind), id++, -1);
                 }
         }
     }

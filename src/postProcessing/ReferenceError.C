@@ -24,7 +24,7 @@ ReferenceError<2>::ReferenceError(const std::string& name, const Dictionary& d, 
     }
     catch (const std::runtime_error& e)
     {
-        d.fail("type", std::string(e.what()) + " (run seepPotentialFoam first)");
+        d.fail("type", e.what()); // names the file and says to run seepPotentialFoam first
     }
     const SteadySolution& s = reference_.solution;
     const double L = s.nx * s.hx;
