@@ -44,7 +44,8 @@ Eigen::Vector3d readGravity(const Dictionary& d)
 
 SchemeSettings readSchemes(const Dictionary& d)
 {
-    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration", "dragIntegration"});
+    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration", "VerletSteps",
+                     "dragIntegration"});
     SchemeSettings s;
     const std::string k =
         d.getWordOrDefault("kernel", {"WendlandC6", "WendlandC2", "cubicSpline"}, "WendlandC6");
@@ -73,8 +74,19 @@ SchemeSettings readSchemes(const Dictionary& d)
         s.artificialAlpha = v.getOrDefault<double>("artificial", 0.0);
         if (s.artificialAlpha < 0.0) v.fail("artificial", "the artificial viscosity alpha must not be negative");
     }
-    d.getWordOrDefault("timeIntegration", {"symplectic"}, "symplectic");
-    s.drag = d.getWordOrDefault("dragIntegration", {"explicit", "exact"}, "explicit") == "exact"
+    s.timeScheme = d.getWordOrDefault("timeIntegration", {"symplectic", "Verlet"}, "symplectic") == "Verlet"
+                       ? TimeScheme::verlet
+                       : TimeScheme::symplectic;
+    if (d.found("VerletSteps"))
+    {
+        if (s.timeScheme != TimeScheme::verlet)
+            d.fail("VerletSteps", "VerletSteps applies to timeIntegration Verlet only");
+        s.verletSteps = d.get<int>("VerletSteps");
+        if (s.verletSteps < 1) d.fail("VerletSteps", "VerletSteps must be at least 1 (1: every step an Euler step)");
+    }
+    // Verlet's centred update cannot take the drag explicitly (readCaseSettings), so its default is exact.
+    const bool verlet = s.timeScheme == TimeScheme::verlet;
+    s.drag = d.getWordOrDefault("dragIntegration", {"explicit", "exact"}, verlet ? "exact" : "explicit") == "exact"
                  ? DragIntegration::exact
                  : DragIntegration::explicitEuler;
     return s;
@@ -152,10 +164,19 @@ CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
     CaseSettings s;
     s.constants = readTransportProperties(Dictionary::readFile(caseDir / "constant/transportProperties"));
     s.g = readGravity(Dictionary::readFile(caseDir / "constant/g"));
-    s.schemes = readSchemes(Dictionary::readFile(caseDir / "system/sphSchemes"));
+    const Dictionary schemes = Dictionary::readFile(caseDir / "system/sphSchemes");
+    s.schemes = readSchemes(schemes);
     const auto porous = caseDir / "constant/porousProperties";
     if (std::filesystem::exists(porous))
         s.zones = readPorousProperties(Dictionary::readFile(porous), s.constants, s.g.norm());
+    // The centred Verlet update v(n+1) = v(n-1) + 2 dt a(n) of a damping term a = -lambda v has
+    // a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1: it grows every step
+    // (measured: the Darcy dam at dp = 0.5 m diverged at 22 s, lambda dt about 0.1).
+    if (!s.zones.empty() && s.schemes.timeScheme == TimeScheme::verlet &&
+        s.schemes.drag == DragIntegration::explicitEuler)
+        schemes.fail("dragIntegration", "timeIntegration Verlet cannot take the soil's drag explicitly: its centred "
+                                        "update amplifies a damping term every step; use dragIntegration exact "
+                                        "(the default with Verlet) or timeIntegration symplectic");
     return s;
 }
 

@@ -71,7 +71,7 @@ struct FluidForces
             // density but not beyond it (continuity alone took a splash particle leaving the dam
             // break's lid to 0.59 rho0, a tension of -0.97 B; see Droplets.H).
             P.pa = std::max(0.0, f.p[a]);
-            const double drhodtFluid = R.drhodt;
+            const double drhodtFluid = R.drhodt + R.diffusion;
             sys.wallCells.forEachCandidate(xa, [&](int b) {
                 P.r = xa - w.x[b];
                 P.r2 = P.r.squaredNorm();
@@ -88,8 +88,9 @@ struct FluidForces
                 laminar.add(P, R);
                 artificial.add(P, R);
             });
-            if (R.drhodt < drhodtFluid && f.rho[a] <= rho0) R.drhodt = drhodtFluid;
-            f.drhodt[a] = R.drhodt;
+            f.drhodt[a] = R.drhodt + R.diffusion;
+            if (f.drhodt[a] < drhodtFluid && f.rho[a] <= rho0) f.drhodt[a] = drhodtFluid;
+            if constexpr (Diffusion::active) f.drhodtDiffusion[a] = R.diffusion;
             f.dvdt[a] = R.dvdt + g;
             f.isolated[a] = alone;
         }

@@ -6,7 +6,9 @@
 namespace seep {
 
 enum class DiffusionType { none, molteniColagrossi, fourtakas };
-enum class TimeScheme { symplectic };
+// symplectic: two rate evaluations per step (SymplecticIntegrator.H); verlet: one, with an Euler
+// step every verletSteps steps (VerletIntegrator.H).
+enum class TimeScheme { symplectic, verlet };
 // explicit: the drag is one more acceleration (time step limited by maxDragCo);
 // exact: integrated per particle over each step as a decay (SymplecticIntegrator.H), no limit.
 enum class DragIntegration { explicitEuler, exact };
@@ -20,6 +22,7 @@ struct SchemeSettings
     bool laminarViscosity = true;
     double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
     TimeScheme timeScheme = TimeScheme::symplectic;
+    int verletSteps = 40; // DualSPHysics' VerletSteps
     DragIntegration drag = DragIntegration::explicitEuler;
 };
 

@@ -40,6 +40,7 @@ bool keepOutOfWalls(System<D>& sys, std::size_t i)
         {
             f.x[i][d] = f.x0[i][d];
             f.v[i][d] = 0.0;
+            f.v0[i][d] = 0.0; // the Verlet scheme's next step starts from v0 (VerletIntegrator.H)
             crossed = true;
         }
     if (!crossed || wallCellHolding(sys, f.x[i]) >= 0) return false;

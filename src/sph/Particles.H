@@ -26,10 +26,12 @@ struct FluidParticles
     // rates of the current evaluation
     std::vector<Vec<D>> dvdt;
     std::vector<double> drhodt;
+    std::vector<double> drhodtDiffusion; // the density diffusion's part of drhodt
     std::vector<char> isolated; // no fluid or wall particle within the support (a droplet in air)
     // state at the start of the step (the integrator's predictor/corrector needs it)
     std::vector<Vec<D>> x0, v0;
     std::vector<double> rho0;
+    std::vector<double> diffusion0; // drhodtDiffusion of the step before (VerletIntegrator.H)
     // seen from the soil (filled only when the case has soil)
     std::vector<double> soilShepard, porosity, dragLinear, dragQuadratic;
 
@@ -53,6 +55,8 @@ struct FluidParticles
         const std::size_t n = x.size();
         dvdt.resize(n, Vec<D>::Zero());
         drhodt.resize(n, 0.0);
+        drhodtDiffusion.resize(n, 0.0);
+        diffusion0.resize(n, 0.0);
         isolated.resize(n, 0);
         x0.resize(n, Vec<D>::Zero());
         v0.resize(n, Vec<D>::Zero());
@@ -85,6 +89,7 @@ private:
         x[to] = x[from]; v[to] = v[from]; rho[to] = rho[from]; p[to] = p[from];
         mass[to] = mass[from]; kind[to] = kind[from]; id[to] = id[from];
         dvdt[to] = dvdt[from]; drhodt[to] = drhodt[from]; isolated[to] = isolated[from];
+        drhodtDiffusion[to] = drhodtDiffusion[from]; diffusion0[to] = diffusion0[from];
         x0[to] = x0[from]; v0[to] = v0[from]; rho0[to] = rho0[from];
         soilShepard[to] = soilShepard[from]; porosity[to] = porosity[from];
         dragLinear[to] = dragLinear[from]; dragQuadratic[to] = dragQuadratic[from];

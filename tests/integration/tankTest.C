@@ -60,12 +60,18 @@ TEST(HydrostaticTank, PressureAndRest)
 }
 
 // The same tank held for 60 s at dp = 0.1 m (10 particles deep): nothing may drift, creep or
-// grow over the 24 000 acoustic periods 4H/c0 of the run.
-TEST(HydrostaticTank, HeldForSixtySeconds)
+// grow over the 24 000 acoustic periods 4H/c0 of the run; with either time integrator (the
+// Verlet scheme's centred update is the one prone to growing spurious modes).
+class HeldTank : public ::testing::TestWithParam<const char*>
+{};
+
+TEST_P(HeldTank, SixtySeconds)
 {
     const double dp = 0.1, H = 1.0, g = 9.81, rho0 = 1000.0, c0 = 40.0;
-    CaseRun c("tutorials/hydrostatic/tank", "tank60");
+    const std::string scheme = GetParam();
+    CaseRun c("tutorials/hydrostatic/tank", "tank60" + scheme);
     c.append("system/blockParticlesDict", "dp 0.1;");
+    c.append("system/sphSchemes", "timeIntegration " + scheme + ";");
     c.append("system/controlDict", "endTime 60;\nwriteInterval 10;\nlogInterval 100000;");
     ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
 
@@ -104,3 +110,6 @@ TEST(HydrostaticTank, HeldForSixtySeconds)
     }
     EXPECT_TRUE(c.nothingLost());
 }
+
+INSTANTIATE_TEST_SUITE_P(TimeIntegration, HeldTank, ::testing::Values("symplectic", "Verlet"),
+                         [](const auto& info) { return std::string(info.param); });

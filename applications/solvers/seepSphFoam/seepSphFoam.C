@@ -1,13 +1,15 @@
 // seepSphFoam: transient free-surface seepage through fixed saturated soil with weakly
 // compressible SPH (mixture theory; paper in shared/seed, model notes in shared/notes/model.md).
 //
-// Each step: rates at the current state -> adaptive time step -> symplectic predictor ->
-// rates at the half step -> corrector -> exchange with the inlet/outlet buffers.
+// Each step: rates at the current state -> adaptive time step -> either the symplectic
+// predictor, rates at the half step and corrector, or one Verlet update -> exchange with the
+// inlet/outlet buffers.
 #include "Arguments.H"
 #include "RunLog.H"
 #include "SolverCase.H"
 #include "Droplets.H"
 #include "SymplecticIntegrator.H"
+#include "VerletIntegrator.H"
 
 #include <iostream>
 
@@ -22,6 +24,8 @@ int run(const Arguments& args)
     const auto& controls = c.controls;
     const bool laminar = c.settings.schemes.laminarViscosity;
     const bool exactDrag = c.settings.schemes.drag == DragIntegration::exact;
+    const bool symplectic = c.settings.schemes.timeScheme == TimeScheme::symplectic;
+    VerletIntegrator<2> verlet(c.settings.schemes.verletSteps);
 
     std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
               << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
@@ -49,9 +53,14 @@ int run(const Arguments& args)
         else if (c.time + 1.5 * choice.dt > nextWrite)
             choice.dt = 0.5 * (nextWrite - c.time); // two even steps instead of a sliver
 
-        SymplecticIntegrator<2>::predict(sys, choice.dt, exactDrag);
-        c.rates->evaluate(sys);
-        SymplecticIntegrator<2>::correct(sys, choice.dt, exactDrag);
+        if (symplectic)
+        {
+            SymplecticIntegrator<2>::predict(sys, choice.dt, exactDrag);
+            c.rates->evaluate(sys);
+            SymplecticIntegrator<2>::correct(sys, choice.dt, exactDrag);
+        }
+        else
+            verlet.step(sys, choice.dt, exactDrag);
         restoreDropletDensity(sys);
         exchangeWithBuffers(sys);
 

@@ -22,6 +22,7 @@ template<int D>
 struct Rates
 {
     double drhodt = 0.0;
+    double diffusion = 0.0; // the density diffusion's part of d rho/dt, kept apart (VerletIntegrator.H)
     Vec<D> dvdt = Vec<D>::Zero();
 };
 

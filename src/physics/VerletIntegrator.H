@@ -1,0 +1,96 @@
+// Verlet scheme of Monaghan (1989), as in DualSPHysics: one rate evaluation per step,
+//   v(n+1) = v(n-1) + (dt(n-1) + dt(n)) a(n),   rho(n+1) = rho(n-1) + (dt(n-1) + dt(n)) drho(n),
+//   x(n+1) = x(n) + dt v(n) + dt^2/2 a(n),
+// and every `eulerInterval`-th step (and the first, which has no n-1 state) the Euler step
+//   v(n+1) = v(n) + dt a(n),  rho(n+1) = rho(n) + dt drho(n),
+// which couples the two interleaved leapfrog sequences that the centred update would otherwise
+// let drift apart. DualSPHysics writes 2 dt for the centred interval; with the adaptive step the
+// interval from t(n-1) to t(n+1) is dt(n-1) + dt(n), which is what is used here (equal for a
+// constant step).
+// Unlike DualSPHysics, the density diffusion D enters the centred update lagged, at the state
+// n-1 it is added to: rho(n+1) = rho(n-1) + tau (drho(n) - D(n) + D(n-1)). A centred update of a
+// damping term -lambda rho has a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1;
+// for the diffusion lambda dt reaches about 4.5 delta at the Courant step (Wendland C6 at
+// h = 1.5 dp: lambda <= 4 delta h c0 * 2 pi W(0), dt = 0.2 h / c0), and the centred form
+// diverged within 0.2 s in the hydrostatic tank (delta 0.1) even with an Euler step every 40.
+// Lagged, each leapfrog sequence damps its own: rho(n+1) = (1 - 2 lambda dt) rho(n-1), stable
+// for lambda dt < 1.
+// With the drag integrated exactly (exactDrag; a(n) then leaves the drag out) the velocity
+// update decays over its interval like the symplectic one (SymplecticIntegrator.H), and the
+// position moves by the exact displacement of that decay (decayingDisplacement).
+// Buffer particles are not integrated: they move with their imposed velocity.
+#pragma once
+
+#include "SoilCoupling.H"
+#include "SymplecticIntegrator.H"
+#include "System.H"
+
+#include <cmath>
+
+namespace seep {
+
+// x(tau) - x(0) for dv/dt = a - lambda v, v(0) = v: the integral of decayingVelocity.
+template<int D>
+inline Vec<D> decayingDisplacement(const Vec<D>& v, const Vec<D>& a, double lambda, double tau)
+{
+    const double x = lambda * tau;
+    if (x < 1e-4) // the series: below, (tau - e) / lambda loses digits to cancellation
+        return (tau * (1.0 - x / 2.0 + x * x / 6.0)) * v + (0.5 * tau * tau * (1.0 - x / 3.0 + x * x / 12.0)) * a;
+    const double e = -std::expm1(-x) / lambda; // (1 - e^(-lambda tau)) / lambda
+    return e * v + ((tau - e) / lambda) * a;
+}
+
+template<int D>
+class VerletIntegrator
+{
+public:
+    explicit VerletIntegrator(int eulerInterval) : eulerInterval_(eulerInterval) {}
+
+    // One step from the rates evaluated at the current state. Afterwards x0, v0 and rho0 hold
+    // the state the step started from (n; WallContact.H reads x0, the next step v0 and rho0).
+    void step(System<D>& sys, double dt, bool exactDrag)
+    {
+        auto& f = sys.fluid;
+        const long n = long(f.size());
+        const bool euler = steps_ % eulerInterval_ == 0;
+        const double tau = euler ? dt : dtPrevious_ + dt;
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            const Vec<D> v = f.v[i];
+            const double rho = f.rho[i];
+            f.x0[i] = f.x[i];
+            if (f.kind[i] != Kind::fluid)
+                f.x[i] += dt * v;
+            else
+            {
+                const Vec<D>& base = euler ? v : f.v0[i];
+                if (exactDrag)
+                {
+                    const double lambda = dragRate(f, std::size_t(i));
+                    f.x[i] += decayingDisplacement(v, f.dvdt[i], lambda, dt);
+                    f.v[i] = decayingVelocity(base, f.dvdt[i], lambda, tau);
+                }
+                else
+                {
+                    f.x[i] += dt * v + (0.5 * dt * dt) * f.dvdt[i];
+                    f.v[i] = base + tau * f.dvdt[i];
+                }
+                f.rho[i] = euler ? rho + dt * f.drhodt[i]
+                                 : f.rho0[i] + tau * (f.drhodt[i] - f.drhodtDiffusion[i] + f.diffusion0[i]);
+                f.diffusion0[i] = f.drhodtDiffusion[i];
+            }
+            f.v0[i] = v;
+            f.rho0[i] = rho;
+        }
+        dtPrevious_ = dt;
+        ++steps_;
+    }
+
+private:
+    int eulerInterval_;
+    long steps_ = 0;
+    double dtPrevious_ = 0.0;
+};
+
+} // namespace seep

@@ -1,0 +1,158 @@
+// The time integrators (SymplecticIntegrator.H, VerletIntegrator.H) on one particle whose
+// acceleration is known in closed form, so that their errors can be measured against the exact
+// motion.
+#include "SymplecticIntegrator.H"
+#include "VerletIntegrator.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+using namespace seep;
+
+namespace {
+
+using Acceleration = std::function<Vec<2>(const Vec<2>& x)>;
+
+System<2> oneParticle(const Vec<2>& x, const Vec<2>& v)
+{
+    System<2> sys;
+    sys.fluid.add(x, v, 1000.0, 0.0, 1.0, Kind::fluid, 0);
+    return sys;
+}
+
+void evaluate(System<2>& sys, const Acceleration& a)
+{
+    sys.fluid.dvdt[0] = a(sys.fluid.x[0]);
+    sys.fluid.drhodt[0] = 0.0;
+}
+
+// Integrates to `end` with `steps` equal steps; returns the final state.
+System<2> symplecticRun(const Acceleration& a, Vec<2> x, Vec<2> v, double end, int steps)
+{
+    auto sys = oneParticle(x, v);
+    const double dt = end / steps;
+    for (int s = 0; s < steps; ++s)
+    {
+        evaluate(sys, a);
+        SymplecticIntegrator<2>::predict(sys, dt, false);
+        evaluate(sys, a);
+        SymplecticIntegrator<2>::correct(sys, dt, false);
+    }
+    return sys;
+}
+
+// As above with the Verlet scheme; dt(s) gives the length of step s.
+System<2> verletRun(const Acceleration& a, Vec<2> x, Vec<2> v, int eulerInterval, int steps,
+                    const std::function<double(int)>& dt)
+{
+    auto sys = oneParticle(x, v);
+    VerletIntegrator<2> verlet(eulerInterval);
+    for (int s = 0; s < steps; ++s)
+    {
+        evaluate(sys, a);
+        verlet.step(sys, dt(s), false);
+    }
+    return sys;
+}
+
+const double omega = 2.0 * M_PI; // oscillator of period 1 s: a = -omega^2 x
+const Acceleration spring = [](const Vec<2>& x) -> Vec<2> { return -omega * omega * x; };
+
+// Distance in phase space (x, v/omega) from the exact motion x = cos(omega t). At whole periods
+// the position alone would hide the phase error (its first-order term is sin(omega t) = 0).
+double oscillatorError(const System<2>& sys, double t)
+{
+    return std::hypot(sys.fluid.x[0][0] - std::cos(omega * t), sys.fluid.v[0][0] / omega + std::sin(omega * t));
+}
+
+} // namespace
+
+TEST(VerletIntegrator, ExactUnderConstantAccelerationWithVaryingSteps)
+{
+    // x = x0 + v0 t + a t^2/2 is reproduced exactly with steps of changing length: the centred
+    // velocity update spans dt(n-1) + dt(n) (with 2 dt(n), as written in DualSPHysics, it is not).
+    const Vec<2> g(0.3, -9.81), x0(1.0, 2.0), v0(0.5, 1.5);
+    const auto constant = [&](const Vec<2>&) { return g; };
+    const auto dt = [](int s) { return 1e-3 * (1.0 + 0.5 * std::sin(0.7 * s)); };
+    double t = 0.0;
+    for (int s = 0; s < 500; ++s) t += dt(s);
+    const auto sys = verletRun(constant, x0, v0, 40, 500, dt);
+    EXPECT_LT((sys.fluid.v[0] - (v0 + t * g)).norm(), 1e-12);
+    EXPECT_LT((sys.fluid.x[0] - (x0 + t * v0 + 0.5 * t * t * g)).norm(), 1e-12);
+}
+
+TEST(VerletIntegrator, SecondOrderWithoutEulerSteps)
+{
+    // one period of the oscillator at 100 and 200 steps: halving dt quarters the error
+    const auto e = [](int steps) {
+        const auto sys = verletRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 1 << 30, steps,
+                                   [&](int) { return 1.0 / steps; });
+        return oscillatorError(sys, 1.0);
+    };
+    const double ratio = e(100) / e(200);
+    EXPECT_NEAR(ratio, 4.0, 0.2);
+}
+
+TEST(VerletIntegrator, EulerStepsKeepTheOscillatorBounded)
+{
+    // With the Euler step every 40 steps (DualSPHysics' default) an undamped oscillator gains
+    // energy at each Euler step: that step's map (x += dt v + dt^2 a/2, v += dt a) has the
+    // determinant 1 + (omega dt)^2 / 2, so over 20 periods at 100 steps a period (50 Euler steps)
+    // the amplitude grows by at most (1 + (omega dt)^2 / 2)^25 = 1.0505 and never shrinks.
+    const double dt = 0.01;
+    const auto sys = verletRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 40, 2000, [&](int) { return dt; });
+    const double amplitude = std::hypot(sys.fluid.x[0][0], sys.fluid.v[0][0] / omega);
+    const double bound = std::pow(1.0 + 0.5 * std::pow(omega * dt, 2), 25);
+    EXPECT_GT(amplitude, 1.0);
+    EXPECT_LT(amplitude, bound * 1.005);
+}
+
+TEST(SymplecticIntegrator, SecondOrderOnTheOscillator)
+{
+    const double ratio = oscillatorError(symplecticRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 1.0, 100), 1.0) /
+                         oscillatorError(symplecticRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 1.0, 200), 1.0);
+    EXPECT_NEAR(ratio, 4.0, 0.2);
+}
+
+TEST(ExactDrag, DisplacementIsTheIntegralOfTheDecayingVelocity)
+{
+    // dv/dt = a - lambda v: x(tau) from the closed form against a fine quadrature of v(t)
+    const Vec<2> v(2.0, -1.0), a(0.5, 3.0);
+    const double tau = 0.01;
+    for (double lambda : {1e-9, 0.3, 40.0, 5e4})
+    {
+        // Simpson's rule on n intervals: relative error about (lambda tau / n)^4 / 180 = 2e-9
+        // on the decaying part at lambda = 5e4
+        const int n = 20000;
+        const double step = tau / n;
+        Vec<2> sum = decayingVelocity(v, a, lambda, 0.0) + decayingVelocity(v, a, lambda, tau);
+        for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * decayingVelocity(v, a, lambda, k * step);
+        sum *= step / 3.0;
+        const Vec<2> x = decayingDisplacement(v, a, lambda, tau);
+        EXPECT_LT((x - sum).norm(), 1e-8 * sum.norm()) << "lambda " << lambda;
+    }
+    // continuous where the series takes over (lambda tau = 1e-4): both sides agree to round-off
+    const Vec<2> below = decayingDisplacement(v, a, 1e-2 * (1.0 - 1e-13), tau);
+    const Vec<2> above = decayingDisplacement(v, a, 1e-2 * (1.0 + 1e-13), tau);
+    EXPECT_LT((below - above).norm(), 1e-15);
+}
+
+TEST(ExactDrag, VerletStableFarBeyondTheExplicitLimit)
+{
+    // lambda dt = 50 (the explicit drag would need lambda dt < 2): the velocity settles on the
+    // balance a / lambda and the particle moves at it.
+    auto sys = oneParticle(Vec<2>(0, 0), Vec<2>(1, 0));
+    sys.fluid.soilShepard[0] = 1.0;
+    sys.fluid.dragLinear[0] = 5e7; // mu/k; lambda = mu/(k rho) = 5e4 1/s
+    const double dt = 1e-3, lambda = 5e4;
+    const Vec<2> a(0.0, -9.81);
+    VerletIntegrator<2> verlet(40);
+    for (int s = 0; s < 100; ++s)
+    {
+        sys.fluid.dvdt[0] = a;
+        verlet.step(sys, dt, true);
+    }
+    EXPECT_LT((sys.fluid.v[0] - a / lambda).norm(), 1e-9);
+}
