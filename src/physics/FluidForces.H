@@ -90,6 +90,7 @@ struct FluidForces
             });
             f.drhodt[a] = R.drhodt + R.diffusion;
             if (f.drhodt[a] < drhodtFluid && f.rho[a] <= rho0) f.drhodt[a] = drhodtFluid;
+            f.drhodtWall[a] = f.drhodt[a] - drhodtFluid;
             if constexpr (Diffusion::active) f.drhodtDiffusion[a] = R.diffusion;
             f.dvdt[a] = R.dvdt + g;
             f.isolated[a] = alone;

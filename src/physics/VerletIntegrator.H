@@ -76,8 +76,15 @@ public:
                     f.x[i] += dt * v + (0.5 * dt * dt) * f.dvdt[i];
                     f.v[i] = base + tau * f.dvdt[i];
                 }
-                f.rho[i] = euler ? rho + dt * f.drhodt[i]
-                                 : f.rho0[i] + tau * (f.drhodt[i] - f.drhodtDiffusion[i] + f.diffusion0[i]);
+                double rhoNew = euler ? rho + dt * f.drhodt[i]
+                                      : f.rho0[i] + tau * (f.drhodt[i] - f.drhodtDiffusion[i] + f.diffusion0[i]);
+                // a wall relaxes water moving away from it to rho0 but not beyond (FluidForces.H);
+                // the update, not only the rate, must respect it: the base rho(n-1) may lie below
+                // rho0 where rho(n) did not
+                const double wallPart = (euler ? dt : tau) * f.drhodtWall[i];
+                if (wallPart < 0.0 && rhoNew < sys.constants.eos.rho0)
+                    rhoNew = std::max(rhoNew, std::min(sys.constants.eos.rho0, rhoNew - wallPart));
+                f.rho[i] = rhoNew;
                 f.diffusion0[i] = f.drhodtDiffusion[i];
             }
             f.v0[i] = v;

@@ -27,6 +27,7 @@ struct FluidParticles
     std::vector<Vec<D>> dvdt;
     std::vector<double> drhodt;
     std::vector<double> drhodtDiffusion; // the density diffusion's part of drhodt
+    std::vector<double> drhodtWall;      // the walls' part of drhodt (continuity with wall particles)
     std::vector<char> isolated; // no fluid or wall particle within the support (a droplet in air)
     // state at the start of the step (the integrator's predictor/corrector needs it)
     std::vector<Vec<D>> x0, v0;
@@ -56,6 +57,7 @@ struct FluidParticles
         dvdt.resize(n, Vec<D>::Zero());
         drhodt.resize(n, 0.0);
         drhodtDiffusion.resize(n, 0.0);
+        drhodtWall.resize(n, 0.0);
         diffusion0.resize(n, 0.0);
         isolated.resize(n, 0);
         x0.resize(n, Vec<D>::Zero());
@@ -90,6 +92,7 @@ private:
         mass[to] = mass[from]; kind[to] = kind[from]; id[to] = id[from];
         dvdt[to] = dvdt[from]; drhodt[to] = drhodt[from]; isolated[to] = isolated[from];
         drhodtDiffusion[to] = drhodtDiffusion[from]; diffusion0[to] = diffusion0[from];
+        drhodtWall[to] = drhodtWall[from];
         x0[to] = x0[from]; v0[to] = v0[from]; rho0[to] = rho0[from];
         soilShepard[to] = soilShepard[from]; porosity[to] = porosity[from];
         dragLinear[to] = dragLinear[from]; dragQuadratic[to] = dragQuadratic[from];

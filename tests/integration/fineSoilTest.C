@@ -29,7 +29,7 @@ TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
     CaseRun exact("tutorials/seepage/fineSoilColumn", "fineSoilExact");
     ASSERT_TRUE(exact.runs({"blockParticles", "seepSphFoam"}));
     CaseRun explicitDrag("tutorials/seepage/fineSoilColumn", "fineSoilExplicit");
-    explicitDrag.append("system/sphSchemes", "dragIntegration explicit;");
+    explicitDrag.append("system/sphSchemes", "timeIntegration symplectic;\ndragIntegration explicit;");
     ASSERT_TRUE(explicitDrag.runs({"blockParticles", "seepSphFoam"}));
 
     // The exact run takes the CFL step, 0.2 h / c0 with h = 1.5 dp (3.75e-4 s: 2667 steps for 1 s,
