@@ -16,7 +16,9 @@ void restoreDropletDensity(System<D>& sys)
 {
     auto& f = sys.fluid;
     const double rho0 = sys.constants.eos.rho0;
-    for (std::size_t i = 0; i < f.size(); ++i)
+    const long n = long(f.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
         if (f.kind[i] == Kind::fluid && f.isolated[i]) f.rho[i] = f.rho0[i] = rho0; // rho0[i]: Verlet's n-1
 }
 

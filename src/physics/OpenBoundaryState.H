@@ -131,8 +131,9 @@ void exchangeWithBuffers(System<D>& sys)
     };
 
     const std::size_t n = f.size();
-    std::vector<char> remove(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
+    std::vector<char>& remove = sys.removeFlags;
+    remove.assign(n, 0);
+    for (std::size_t i = 0; i < n && !sys.boundaries.empty(); ++i)
     {
         const double volume = f.mass[i] / rho0;
         for (const OpenBoundary& b : sys.boundaries)
@@ -157,18 +158,37 @@ void exchangeWithBuffers(System<D>& sys)
             }
             break;
         }
-        if (remove[i] || f.kind[i] != Kind::fluid) continue;
+    }
+
+    long lost = 0, intoWalls = 0, putBack = 0, removed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : lost, intoWalls, putBack, removed)
+    for (long i = 0; i < long(n); ++i)
+    {
+        if (remove[i] || f.kind[i] != Kind::fluid)
+        {
+            removed += remove[i];
+            continue;
+        }
         for (int dim = 0; dim < D; ++dim)
             if (!(f.x[i][dim] >= sys.domainMin[dim] && f.x[i][dim] <= sys.domainMax[dim])) remove[i] = 1;
         if (remove[i])
-            ++k.lost;
-        else if (!keepOutOfWalls(sys, i))
-        {
-            remove[i] = 1;
-            ++k.intoWalls;
-        }
+            ++lost;
+        else
+            switch (keepOutOfWalls(sys, std::size_t(i)))
+            {
+            case WallContact::none: break;
+            case WallContact::putBack: ++putBack; break;
+            case WallContact::inside:
+                remove[i] = 1;
+                ++intoWalls;
+                break;
+            }
+        removed += remove[i];
     }
-    f.removeIf([&](std::size_t i) { return remove[i] != 0; });
+    k.lost += lost;
+    k.intoWalls += intoWalls;
+    k.keptOutOfWalls += putBack;
+    if (removed > 0) f.removeIf([&](std::size_t i) { return remove[i] != 0; });
     for (const OpenBoundary& b : sys.boundaries) refillBuffer(sys, b);
 }
 

@@ -36,6 +36,7 @@ struct System
     Vec<D> domainMin = Vec<D>::Zero(), domainMax = Vec<D>::Zero();
 
     CellList<D> fluidCells, wallCells, soilCells;
+    std::vector<char> removeFlags; // exchangeWithBuffers' work array, kept to allocate once
 
     bool hasSoil() const { return soil.size() > 0; }
     double gravity() const { return g.norm(); }

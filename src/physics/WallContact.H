@@ -25,14 +25,17 @@ int wallCellHolding(const System<D>& sys, const Vec<D>& x)
     return found;
 }
 
-// After a step, for fluid particle i: false if it is inside a wall and could not be put back
-// (it started the step inside one too), true otherwise. Counts the particles put back.
+enum class WallContact { none, putBack, inside };
+
+// After a step, for fluid particle i: `inside` if it is in a wall and could not be put back (it
+// started the step inside one too), `putBack` if it was put back on the face it crossed. Touches
+// particle i only, so that callers may run it in parallel.
 template<int D>
-bool keepOutOfWalls(System<D>& sys, std::size_t i)
+WallContact keepOutOfWalls(System<D>& sys, std::size_t i)
 {
     auto& f = sys.fluid;
     const int w = wallCellHolding(sys, f.x[i]);
-    if (w < 0) return true;
+    if (w < 0) return WallContact::none;
     const double half = 0.5 * sys.dp;
     bool crossed = false;
     for (int d = 0; d < D; ++d) // the faces of the cell that the step crossed
@@ -43,9 +46,8 @@ bool keepOutOfWalls(System<D>& sys, std::size_t i)
             f.v0[i][d] = 0.0; // the Verlet scheme's next step starts from v0 (VerletIntegrator.H)
             crossed = true;
         }
-    if (!crossed || wallCellHolding(sys, f.x[i]) >= 0) return false;
-    ++sys.counters.keptOutOfWalls;
-    return true;
+    if (!crossed || wallCellHolding(sys, f.x[i]) >= 0) return WallContact::inside;
+    return WallContact::putBack;
 }
 
 } // namespace seep

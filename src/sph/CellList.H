@@ -40,11 +40,9 @@ public:
         cellOf_.resize(n);
         order_.resize(n);
         std::fill(start_.begin(), start_.end(), 0);
-        for (int i = 0; i < n; ++i)
-        {
-            cellOf_[i] = cellIndex(x[i]);
-            ++start_[cellOf_[i] + 1];
-        }
+#pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i) cellOf_[i] = cellIndex(x[i]);
+        for (int i = 0; i < n; ++i) ++start_[cellOf_[i] + 1];
         for (int c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
         fill_.assign(start_.begin(), start_.end() - 1);
         for (int i = 0; i < n; ++i) order_[fill_[cellOf_[i]]++] = i;

@@ -8,6 +8,7 @@
 #include "Vector.H"
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace seep {
@@ -40,33 +41,15 @@ struct FluidParticles
 
     void add(const Vec<D>& xi, const Vec<D>& vi, double rhoi, double pi, double mi, Kind k, long idi)
     {
-        x.push_back(xi);
-        v.push_back(vi);
-        rho.push_back(rhoi);
-        p.push_back(pi);
-        mass.push_back(mi);
-        kind.push_back(k);
-        id.push_back(idi);
-        resizeWork();
-    }
-
-    // Work arrays follow the state arrays in length.
-    void resizeWork()
-    {
-        const std::size_t n = x.size();
-        dvdt.resize(n, Vec<D>::Zero());
-        drhodt.resize(n, 0.0);
-        drhodtDiffusion.resize(n, 0.0);
-        drhodtWall.resize(n, 0.0);
-        diffusion0.resize(n, 0.0);
-        isolated.resize(n, 0);
-        x0.resize(n, Vec<D>::Zero());
-        v0.resize(n, Vec<D>::Zero());
-        rho0.resize(n, 0.0);
-        soilShepard.resize(n, 0.0);
-        porosity.resize(n, 1.0);
-        dragLinear.resize(n, 0.0);
-        dragQuadratic.resize(n, 0.0);
+        const std::size_t i = size();
+        forEachArray([&](auto& a, const auto& fill) { a.resize(i + 1, fill); });
+        x[i] = xi;
+        v[i] = vi;
+        rho[i] = rhoi;
+        p[i] = pi;
+        mass[i] = mi;
+        kind[i] = k;
+        id[i] = idi;
     }
 
     // Removes the particles with remove[i] true, keeping the order of the rest.
@@ -78,30 +61,36 @@ struct FluidParticles
         for (std::size_t r = 0; r < n; ++r)
         {
             if (remove(r)) continue;
-            if (w != r) moveEntry(r, w);
+            if (w != r) forEachArray([&](auto& a, const auto&) { a[w] = a[r]; });
             ++w;
         }
-        shrink(w);
+        forEachArray([&](auto& a, const auto& fill) { a.resize(w, fill); });
         return n - w;
     }
 
-private:
-    void moveEntry(std::size_t from, std::size_t to)
+    // Puts particle order[k] at place k, for every array (order: a permutation of 0..size-1).
+    void permute(const std::vector<int>& order)
     {
-        x[to] = x[from]; v[to] = v[from]; rho[to] = rho[from]; p[to] = p[from];
-        mass[to] = mass[from]; kind[to] = kind[from]; id[to] = id[from];
-        dvdt[to] = dvdt[from]; drhodt[to] = drhodt[from]; isolated[to] = isolated[from];
-        drhodtDiffusion[to] = drhodtDiffusion[from]; diffusion0[to] = diffusion0[from];
-        drhodtWall[to] = drhodtWall[from];
-        x0[to] = x0[from]; v0[to] = v0[from]; rho0[to] = rho0[from];
-        soilShepard[to] = soilShepard[from]; porosity[to] = porosity[from];
-        dragLinear[to] = dragLinear[from]; dragQuadratic[to] = dragQuadratic[from];
+        forEachArray([&](auto& a, const auto&) {
+            std::remove_reference_t<decltype(a)> sorted(a.size());
+            const long n = long(a.size());
+#pragma omp parallel for schedule(static)
+            for (long k = 0; k < n; ++k) sorted[k] = a[order[k]];
+            a.swap(sorted);
+        });
     }
-    void shrink(std::size_t n)
+
+private:
+    // fn(array, value of a new entry) for every per-particle array: one list, so that adding,
+    // removing and reordering cannot miss one
+    template<class Fn>
+    void forEachArray(Fn&& fn)
     {
-        x.resize(n); v.resize(n); rho.resize(n); p.resize(n); mass.resize(n); kind.resize(n);
-        id.resize(n);
-        resizeWork();
+        const Vec<D> zero = Vec<D>::Zero();
+        fn(x, zero); fn(v, zero); fn(rho, 0.0); fn(p, 0.0); fn(mass, 0.0); fn(kind, Kind::fluid);
+        fn(id, 0L); fn(dvdt, zero); fn(drhodt, 0.0); fn(drhodtDiffusion, 0.0); fn(drhodtWall, 0.0);
+        fn(isolated, char(0)); fn(x0, zero); fn(v0, zero); fn(rho0, 0.0); fn(diffusion0, 0.0);
+        fn(soilShepard, 0.0); fn(porosity, 1.0); fn(dragLinear, 0.0); fn(dragQuadratic, 0.0);
     }
 };
 

@@ -6,6 +6,7 @@
 //   build/bin/stepBenchmarks --benchmark_filter=VerletStep
 #include "DamBreakSystem.H"
 #include "Droplets.H"
+#include "ParticleOrder.H"
 #include "SymplecticIntegrator.H"
 #include "TimeStepControl.H"
 #include "VerletIntegrator.H"
@@ -69,8 +70,10 @@ void wholeStep(benchmark::State& state, TimeScheme scheme)
     System<2>& sys = d.sys;
     VerletIntegrator<2> verlet(40);
     const TimeStepCoefficients coefficients;
+    long step = 0;
     for (auto _ : state)
     {
+        if (step++ % sortInterval == 0) sortByCell(sys);
         d.rates->evaluate(sys);
         const double dt = selectTimeStep(sys, coefficients, true, true).dt;
         if (scheme == TimeScheme::verlet)

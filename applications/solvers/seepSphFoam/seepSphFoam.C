@@ -8,6 +8,7 @@
 #include "RunLog.H"
 #include "SolverCase.H"
 #include "Droplets.H"
+#include "ParticleOrder.H"
 #include "SymplecticIntegrator.H"
 #include "VerletIntegrator.H"
 
@@ -40,6 +41,7 @@ int run(const Arguments& args)
     const double tiny = 1e-12 * std::max(1.0, controls.endTime);
     while (c.time < controls.endTime - tiny)
     {
+        if (c.step % sortInterval == 0) sortByCell(sys);
         setBoundaryLevels(sys, c.time);
         c.rates->evaluate(sys);
         TimeStepChoice choice = selectTimeStep(sys, controls.timeStep, laminar, !exactDrag);
