@@ -14,6 +14,13 @@ System<2> buildSystem(const ParticleTable& t, const CaseSettings& settings, cons
     sys.h = settings.schemes.hOverDp * blocks.dp;
     sys.boundaries = blocks.boundaries;
 
+    // room for the water and buffers read, plus a tenth for what the buffers will add (without it
+    // the arrays' geometric growth could leave up to half of their memory unused)
+    const auto fluidCount = std::count_if(t.type.begin(), t.type.end(), [](long k) {
+        return Kind(k) == Kind::fluid || Kind(k) == Kind::inlet || Kind(k) == Kind::outlet;
+    });
+    sys.fluid.reserve(std::size_t(fluidCount * 1.1) + 16);
+
     long maxId = -1;
     Vec<2> lo = Vec<2>::Constant(1e300), hi = Vec<2>::Constant(-1e300);
     for (std::size_t i = 0; i < t.size(); ++i)

@@ -49,7 +49,6 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
     double cvMax = 0.0, aMax = 0.0, lambdaMax = 0.0, vMax = 0.0;
     long bad = -1;
     const long n = long(f.size());
-    const double soundExp = 0.5 * (eos.gamma - 1.0);
 #pragma omp parallel for schedule(static) reduction(max : cvMax, aMax, lambdaMax, vMax, bad)
     for (long i = 0; i < n; ++i)
     {
@@ -57,7 +56,7 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
         if (!std::isfinite(speed) || !std::isfinite(f.rho[i]) || !(f.rho[i] > 0.0)) bad = i;
         vMax = std::max(vMax, speed);
         if (f.kind[i] != Kind::fluid) continue;
-        cvMax = std::max(cvMax, eos.c0 * std::pow(f.rho[i] / eos.rho0, soundExp) + speed);
+        cvMax = std::max(cvMax, eos.soundSpeed(f.rho[i]) + speed);
         aMax = std::max(aMax, f.dvdt[i].norm());
         if (!std::isfinite(f.dvdt[i].squaredNorm())) bad = i;
         if (sys.hasSoil() && explicitDrag)

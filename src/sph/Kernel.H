@@ -17,15 +17,15 @@ template<int D>
 struct WendlandC6
 {
     static constexpr const char* name = "WendlandC6";
-    double h, alpha;
+    double h, invH, alpha, alphaF; // alphaF = alpha / h^2
     explicit WendlandC6(double h_)
-        : h(h_),
-          alpha(D == 2 ? 78.0 / (28.0 * pi * h * h) : 1365.0 / (512.0 * pi * h * h * h))
+        : h(h_), invH(1.0 / h_),
+          alpha(D == 2 ? 78.0 / (28.0 * pi * h * h) : 1365.0 / (512.0 * pi * h * h * h)), alphaF(alpha / (h * h))
     {}
     double support() const { return 2.0 * h; }
     double W(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
         const double t2 = t * t, t4 = t2 * t2;
@@ -34,11 +34,11 @@ struct WendlandC6
     // dW/dq = -(11/4) q (1 - q/2)^7 (2 + 7q + 8q^2)
     double F(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
         const double t2 = t * t, t4 = t2 * t2;
-        return -2.75 * alpha * t4 * t2 * t * (2.0 + q * (7.0 + 8.0 * q)) / (h * h);
+        return -2.75 * alphaF * t4 * t2 * t * (2.0 + q * (7.0 + 8.0 * q));
     }
 };
 
@@ -47,14 +47,15 @@ template<int D>
 struct WendlandC2
 {
     static constexpr const char* name = "WendlandC2";
-    double h, alpha;
+    double h, invH, alpha, alphaF; // alphaF = alpha / h^2
     explicit WendlandC2(double h_)
-        : h(h_), alpha(D == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h))
+        : h(h_), invH(1.0 / h_), alpha(D == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h)),
+          alphaF(alpha / (h * h))
     {}
     double support() const { return 2.0 * h; }
     double W(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
         const double t2 = t * t;
@@ -63,10 +64,10 @@ struct WendlandC2
     // dW/dq = -5 q (1 - q/2)^3
     double F(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
-        return -5.0 * alpha * t * t * t / (h * h);
+        return -5.0 * alphaF * t * t * t;
     }
 };
 
@@ -75,14 +76,15 @@ template<int D>
 struct CubicSpline
 {
     static constexpr const char* name = "cubicSpline";
-    double h, alpha;
+    double h, invH, alpha, alphaF; // alphaF = alpha / h^2
     explicit CubicSpline(double h_)
-        : h(h_), alpha(D == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h))
+        : h(h_), invH(1.0 / h_), alpha(D == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h)),
+          alphaF(alpha / (h * h))
     {}
     double support() const { return 2.0 * h; }
     double W(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
         if (q < 1.0) return alpha * (1.0 - q * q * (1.5 - 0.75 * q));
         const double t = 2.0 - q;
@@ -90,11 +92,11 @@ struct CubicSpline
     }
     double F(double r) const
     {
-        const double q = r / h;
+        const double q = r * invH;
         if (q >= 2.0) return 0.0;
-        if (q < 1.0) return alpha * (-3.0 + 2.25 * q) / (h * h);
+        if (q < 1.0) return alphaF * (-3.0 + 2.25 * q);
         const double t = 2.0 - q;
-        return -0.75 * alpha * t * t / (q * h * h);
+        return -0.75 * alphaF * t * t / q;
     }
 };
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <omp.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace seep {
@@ -28,8 +30,8 @@ Counts count(const System<2>& sys)
 
 } // namespace
 
-RunLog::RunLog(double startTime, double endTime)
-    : start_(startTime), end_(endTime), wall0_(std::chrono::steady_clock::now()), lastProgress_(wall0_),
+RunLog::RunLog(double startTime, double endTime, int evaluationsPerStep)
+    : start_(startTime), end_(endTime), evaluationsPerStep_(evaluationsPerStep), wall0_(std::chrono::steady_clock::now()), lastProgress_(wall0_),
       cpu0_(std::clock()), terminal_(isatty(STDERR_FILENO) != 0)
 {}
 
@@ -57,8 +59,10 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
     std::cout.flush();
 }
 
-void RunLog::progress(double time)
+void RunLog::advanced(double time, const System<2>& sys)
 {
+    ++steps_;
+    particleSteps_ += double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
     if (!terminal_) return;
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - lastProgress_).count() < 0.5) return;
@@ -77,8 +81,22 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
     const auto& k = sys.counters;
     std::cout << "End of run at Time = " << time << " after " << steps << " steps\n"
               << "Volume (per unit width) in through inlets " << k.volumeIn << " m2, out through outlets "
-              << k.volumeOut << " m2\n"
-              << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
+              << k.volumeOut << " m2\n";
+    const double wall = clockTime();
+    if (steps_ > 0 && wall > 0.0)
+    {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        const double peakBytes = 1024.0 * double(usage.ru_maxrss); // kB on Linux
+        const double particles = double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
+        std::cout << std::setprecision(3) << "Performance: " << steps_ << " steps, "
+                  << particleSteps_ / wall * 1e-6 << " million particle-steps/s (" << evaluationsPerStep_
+                  << " rate evaluation" << (evaluationsPerStep_ > 1 ? "s" : "") << " a step), "
+                  << std::lround(wall / double(steps_) * 1e6) << " us a step, " << omp_get_max_threads() << " thread"
+                  << (omp_get_max_threads() > 1 ? "s" : "") << "; peak memory " << peakBytes / 1048576.0
+                  << " MB, " << std::lround(peakBytes / particles) << " bytes a particle\n";
+    }
+    std::cout << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\nEnd\n"
               << std::defaultfloat << std::setprecision(6);
 }

@@ -1,5 +1,7 @@
-// What seepSphFoam prints: an OpenFOAM-style step summary every logInterval steps and, when
-// standard error is a terminal, a progress line with the estimated time left.
+// What seepSphFoam prints: an OpenFOAM-style step summary every logInterval steps, when
+// standard error is a terminal a progress line with the estimated time left, and at the end the
+// run's speed: particle-steps per second (all particles: water, buffer, wall and soil, as
+// DualSPHysics counts them), microseconds per step, and peak memory per particle.
 #pragma once
 
 #include "System.H"
@@ -14,10 +16,11 @@ namespace seep {
 class RunLog
 {
 public:
-    RunLog(double startTime, double endTime);
+    RunLog(double startTime, double endTime, int evaluationsPerStep);
 
     void step(double time, long step, double dt, const char* limit, const System<2>& sys);
-    void progress(double time);
+    // After each step: counts it and shows the progress line.
+    void advanced(double time, const System<2>& sys);
     void summary(double time, long steps, const System<2>& sys);
 
     double executionTime() const; // CPU seconds of the process
@@ -25,6 +28,9 @@ public:
 
 private:
     double start_, end_;
+    int evaluationsPerStep_;
+    long steps_ = 0;
+    double particleSteps_ = 0.0;
     std::chrono::steady_clock::time_point wall0_, lastProgress_;
     std::clock_t cpu0_;
     bool terminal_;

@@ -31,7 +31,7 @@ int run(const Arguments& args)
     std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
               << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
               << " m, c0 = " << sys.constants.eos.c0 << " m/s\n\n";
-    RunLog log(c.time, controls.endTime);
+    RunLog log(c.time, controls.endTime, symplectic ? 2 : 1);
     if (c.step == 0)
     {
         c.writeVtk();
@@ -74,7 +74,7 @@ int run(const Arguments& args)
         if (writeNow) c.writeTime();
         if (c.step % controls.logInterval == 0 || writeNow)
             log.step(c.time, c.step, choice.dt, choice.limit, sys);
-        log.progress(c.time);
+        log.advanced(c.time, sys);
     }
     log.summary(c.time, c.step, sys);
     return 0;

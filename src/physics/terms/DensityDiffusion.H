@@ -23,7 +23,7 @@ struct MolteniColagrossi
     void add(const Pair<D>& P, Rates<D>& R) const
     {
         const double psi = 2.0 * (P.rhoa - P.rhob) / P.r2;
-        R.diffusion += deltaHC0 * (P.mb / P.rhob) * psi * P.r.dot(P.gradW);
+        R.diffusion += deltaHC0 * P.Vb * psi * P.r.dot(P.gradW);
     }
 };
 
@@ -42,7 +42,7 @@ struct Fourtakas
     {
         const double rhoH = rho0OverC02 * P.gDotRab;
         const double psi = 2.0 * (P.rhoa - P.rhob - rhoH) / P.r2;
-        R.diffusion += deltaHC0 * (P.mb / P.rhob) * psi * P.r.dot(P.gradW);
+        R.diffusion += deltaHC0 * P.Vb * psi * P.r.dot(P.gradW);
     }
 };
 

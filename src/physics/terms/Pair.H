@@ -11,7 +11,10 @@ struct Pair
     Vec<D> r;     // x_a - x_b
     double r2;    // |r|^2
     Vec<D> gradW; // grad_a W_ab
-    double mb, rhoa, rhob, pa, pb;
+    double mb, rhoa, rhob;
+    double Vb;                     // m_b / rho_b
+    double pOverRho2a, pOverRho2b; // p / rho^2 of a and b
+    double invRhoa;                // 1 / rho_a
     Vec<D> vab;     // v_a - v_b with b's own velocity (continuity, artificial viscosity)
     Vec<D> vabVisc; // v_a - v_b with the velocity b shows the viscous term (walls: no-slip)
     double gDotRab; // g . (x_a - x_b), for the hydrostatic density difference

@@ -11,7 +11,7 @@ struct PressureGradient
     template<int D>
     void add(const Pair<D>& P, Rates<D>& R) const
     {
-        R.dvdt -= P.mb * (P.pa / (P.rhoa * P.rhoa) + P.pb / (P.rhob * P.rhob)) * P.gradW;
+        R.dvdt -= P.mb * (P.pOverRho2a + P.pOverRho2b) * P.gradW;
     }
 };
 

@@ -23,7 +23,7 @@ struct LaminarViscosity
     template<int D>
     void add(const Pair<D>& P, Rates<D>& R) const
     {
-        const double f = 2.0 * P.mb * mu * P.r.dot(P.gradW) / (P.rhoa * P.rhob * (P.r2 + eta2));
+        const double f = 2.0 * P.Vb * P.invRhoa * mu * P.r.dot(P.gradW) / (P.r2 + eta2);
         R.dvdt += f * P.vabVisc;
     }
 };
