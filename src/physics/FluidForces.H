@@ -24,7 +24,6 @@ struct FluidForces
 
     void operator()(System<D>& sys) const
     {
-        precomputeParticleTerms(sys);
         auto& f = sys.fluid;
         const auto& w = sys.wall;
         const double support2 = kernel.support() * kernel.support();
@@ -44,7 +43,7 @@ struct FluidForces
             Pair<D> P;
             P.rhoa = f.rho[a];
             P.invRhoa = 1.0 / f.rho[a];
-            P.pOverRho2a = f.pOverRho2[a];
+            P.pOverRho2a = f.p[a] * P.invRhoa * P.invRhoa;
             const Vec<D> xa = f.x[a], va = f.v[a];
             bool alone = true;
 
@@ -57,8 +56,9 @@ struct FluidForces
                 P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
                 P.mb = f.mass[b];
                 P.rhob = f.rho[b];
-                P.Vb = f.volume[b];
-                P.pOverRho2b = f.pOverRho2[b];
+                const double invRhob = 1.0 / P.rhob;
+                P.Vb = P.mb * invRhob;
+                P.pOverRho2b = f.p[b] * invRhob * invRhob;
                 P.vab = va - f.v[b];
                 P.vabVisc = P.vab;
                 P.gDotRab = g.dot(P.r);
@@ -73,7 +73,7 @@ struct FluidForces
             // particles into them); and water moving away from a wall relaxes towards the rest
             // density but not beyond it (continuity alone took a splash particle leaving the dam
             // break's lid to 0.59 rho0, a tension of -0.97 B; see Droplets.H).
-            P.pOverRho2a = std::max(0.0, f.pOverRho2[a]);
+            P.pOverRho2a = std::max(0.0, P.pOverRho2a);
             const double drhodtFluid = R.drhodt + R.diffusion;
             sys.wallCells.forEachCandidate(xa, [&](int b) {
                 P.r = xa - w.x[b];
@@ -83,8 +83,9 @@ struct FluidForces
                 P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
                 P.mb = w.mass[b];
                 P.rhob = w.rho[b];
-                P.Vb = w.volume[b];
-                P.pOverRho2b = w.pOverRho2[b];
+                const double invRhob = 1.0 / P.rhob;
+                P.Vb = P.mb * invRhob;
+                P.pOverRho2b = w.p[b] * invRhob * invRhob;
                 P.vab = va - w.v[b];
                 P.vabVisc = va - w.vNoSlip[b];
                 continuity.add(P, R);
@@ -98,35 +99,6 @@ struct FluidForces
             if constexpr (Diffusion::active) f.drhodtDiffusion[a] = R.diffusion;
             f.dvdt[a] = R.dvdt + g;
             f.isolated[a] = alone;
-        }
-    }
-
-private:
-    // p / rho^2 and m / rho of every particle, once per evaluation rather than once per pair
-    // (divisions are the pair loop's costliest operations)
-    static void precomputeParticleTerms(System<D>& sys)
-    {
-        auto& f = sys.fluid;
-        auto& w = sys.wall;
-        const long nf = long(f.size()), nw = long(w.size());
-        w.pOverRho2.resize(w.size());
-        w.volume.resize(w.size());
-#pragma omp parallel
-        {
-#pragma omp for schedule(static) nowait
-            for (long i = 0; i < nf; ++i)
-            {
-                const double invRho = 1.0 / f.rho[i];
-                f.pOverRho2[i] = f.p[i] * invRho * invRho;
-                f.volume[i] = f.mass[i] * invRho;
-            }
-#pragma omp for schedule(static)
-            for (long i = 0; i < nw; ++i)
-            {
-                const double invRho = 1.0 / w.rho[i];
-                w.pOverRho2[i] = w.p[i] * invRho * invRho;
-                w.volume[i] = w.mass[i] * invRho;
-            }
         }
     }
 };

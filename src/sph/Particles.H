@@ -30,7 +30,6 @@ struct FluidParticles
     std::vector<double> drhodtDiffusion; // the density diffusion's part of drhodt
     std::vector<double> drhodtWall;      // the walls' part of drhodt (continuity with wall particles)
     std::vector<char> isolated; // no fluid or wall particle within the support (a droplet in air)
-    std::vector<double> pOverRho2, volume; // p / rho^2 and m / rho, for the pair pass (FluidForces.H)
     // state at the start of the step (the integrator's predictor/corrector needs it)
     std::vector<Vec<D>> x0, v0;
     std::vector<double> rho0;
@@ -95,7 +94,7 @@ private:
         const Vec<D> zero = Vec<D>::Zero();
         fn(x, zero); fn(v, zero); fn(rho, 0.0); fn(p, 0.0); fn(mass, 0.0); fn(kind, Kind::fluid);
         fn(id, 0L); fn(dvdt, zero); fn(drhodt, 0.0); fn(drhodtDiffusion, 0.0); fn(drhodtWall, 0.0);
-        fn(isolated, char(0)); fn(pOverRho2, 0.0); fn(volume, 0.0); fn(x0, zero); fn(v0, zero); fn(rho0, 0.0); fn(diffusion0, 0.0);
+        fn(isolated, char(0)); fn(x0, zero); fn(v0, zero); fn(rho0, 0.0); fn(diffusion0, 0.0);
         fn(soilShepard, 0.0); fn(porosity, 1.0); fn(dragLinear, 0.0); fn(dragQuadratic, 0.0);
     }
 };
@@ -107,7 +106,6 @@ struct WallParticles
     std::vector<double> rho, p, mass;
     std::vector<Vec<D>> v;       // the wall's own velocity (walls are fixed: zero)
     std::vector<Vec<D>> vNoSlip; // velocity seen by the viscous term: 2 v_wall - fluid average
-    std::vector<double> pOverRho2, volume; // p / rho^2 and m / rho, for the pair pass (FluidForces.H)
     std::vector<long> id;
     std::size_t size() const { return x.size(); }
 };

@@ -1,8 +1,8 @@
 // Google Benchmark of the time step's parts on the dam break (DamBreakSystem.H), for water
 // particle counts 1e4 .. 1e6 and 1 or 2 threads: the neighbour grid, one rate evaluation, the
 // integrator's update, and a whole step of each time integrator (as seepSphFoam's loop does it).
-// Counters: particle-steps per second (Mps: millions) and ns per particle-step (one
-// "step" being one call of the benchmarked part).
+// Counters: particle-steps per second (Mps: millions) and ns per particle-step (ns/ps; one
+// "step" being one call of the benchmarked part; Google Benchmark appends "/s" or "s" to both).
 //   build/bin/stepBenchmarks --benchmark_filter=VerletStep
 #include "DamBreakSystem.H"
 #include "Droplets.H"
@@ -63,17 +63,24 @@ void verletUpdate(benchmark::State& state)
     perParticleStep(state, d.sys.fluid.size());
 }
 
-// seepSphFoam's step without output: rates, time step, update, droplets, buffers.
+// The sort by cell that seepSphFoam makes every sortInterval steps (ParticleOrder.H).
+void sortParticles(benchmark::State& state)
+{
+    DamBreak d = setUp(state);
+    for (auto _ : state) sortByCell(d.sys);
+    perParticleStep(state, d.sys.fluid.size());
+}
+
+// seepSphFoam's step without output: rates, time step, update, droplets, buffers (the sort,
+// once every sortInterval steps, is sortParticles' figure divided by that interval).
 void wholeStep(benchmark::State& state, TimeScheme scheme)
 {
     DamBreak d = setUp(state, scheme);
     System<2>& sys = d.sys;
     VerletIntegrator<2> verlet(40);
     const TimeStepCoefficients coefficients;
-    long step = 0;
     for (auto _ : state)
     {
-        if (step++ % sortInterval == 0) sortByCell(sys);
         d.rates->evaluate(sys);
         const double dt = selectTimeStep(sys, coefficients, true, true).dt;
         if (scheme == TimeScheme::verlet)
@@ -105,6 +112,7 @@ void sizesAndThreads(benchmark::internal::Benchmark* b)
 BENCHMARK(cellList)->Apply(sizesAndThreads);
 BENCHMARK(rateEvaluation)->Apply(sizesAndThreads);
 BENCHMARK(verletUpdate)->Apply(sizesAndThreads);
+BENCHMARK(sortParticles)->Apply(sizesAndThreads);
 BENCHMARK(verletStep)->Apply(sizesAndThreads);
 BENCHMARK(symplecticStep)->Apply(sizesAndThreads);
 
