@@ -41,14 +41,30 @@ struct System
     bool hasSoil() const { return soil.size() > 0; }
     double gravity() const { return g.norm(); }
 
-    // Neighbour grids over the domain box; walls and soil are fixed, so theirs are built once.
+    // Neighbour grids: the water's over the domain box; walls and soil are fixed, so theirs
+    // cover only their own box (a support wider; points beyond fall to its border cells and
+    // find nothing within reach) and are built once.
     void setUpCellLists(double support)
     {
         fluidCells.setGrid(domainMin, domainMax, support);
-        wallCells.setGrid(domainMin, domainMax, support);
-        soilCells.setGrid(domainMin, domainMax, support);
-        wallCells.build(wall.x);
-        soilCells.build(soil.x);
+        const auto fixedGrid = [&](CellList<D>& cells, const std::vector<Vec<D>>& x) {
+            Vec<D> lo = domainMin, hi = domainMin;
+            if (!x.empty())
+            {
+                lo = hi = x[0];
+                for (const auto& xi : x)
+                {
+                    lo = lo.cwiseMin(xi);
+                    hi = hi.cwiseMax(xi);
+                }
+                lo -= Vec<D>::Constant(support);
+                hi += Vec<D>::Constant(support);
+            }
+            cells.setGrid(lo, hi, support);
+            cells.build(x);
+        };
+        fixedGrid(wallCells, wall.x);
+        fixedGrid(soilCells, soil.x);
     }
 };
 

@@ -44,8 +44,11 @@ public:
         for (int i = 0; i < n; ++i) cellOf_[i] = cellIndex(x[i]);
         for (int i = 0; i < n; ++i) ++start_[cellOf_[i] + 1];
         for (int c = 0; c < nCells_; ++c) start_[c + 1] += start_[c];
-        fill_.assign(start_.begin(), start_.end() - 1);
-        for (int i = 0; i < n; ++i) order_[fill_[cellOf_[i]]++] = i;
+        // start_[c] is the first place of cell c; filling moves it to the first place of c + 1,
+        // so the array is shifted back afterwards (no second array of the grid's size)
+        for (int i = 0; i < n; ++i) order_[start_[cellOf_[i]]++] = i;
+        for (int c = nCells_; c > 0; --c) start_[c] = start_[c - 1];
+        start_[0] = 0;
     }
 
     static constexpr int reach = 2; // cells per support radius
@@ -94,7 +97,7 @@ private:
     double cell_ = 1.0;
     int n_[3] = {1, 1, 1};
     int nCells_ = 1;
-    std::vector<int> start_, fill_, cellOf_, order_;
+    std::vector<int> start_, cellOf_, order_;
 
     int coord(const Vec<D>& x, int d) const
     {
