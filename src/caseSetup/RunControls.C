@@ -8,12 +8,40 @@ RunControls readRunControls(const Dictionary& d)
                      "writeControl", "writeInterval", "purgeWrite", "writeFormat", "writePrecision",
                      "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable",
                      "adjustTimeStep", "maxCo", "maxForceCo", "maxViscousCo", "maxDragCo",
-                     "maxDeltaT", "logInterval", "writeVTK", "functions"});
+                     "maxDeltaT", "logInterval", "writeVTK", "functions", "steadyState"});
     RunControls c;
     const std::string from = d.getWordOrDefault("startFrom", {"startTime", "latestTime"}, "startTime");
     c.startFrom = from == "latestTime" ? StartFrom::latestTime : StartFrom::startTime;
     c.startTime = d.getOrDefault<double>("startTime", 0.0);
-    d.getWordOrDefault("stopAt", {"endTime"}, "endTime");
+    c.stopAt = d.getWordOrDefault("stopAt", {"endTime", "steadyState"}, "endTime") == "steadyState"
+                   ? StopAt::steadyState
+                   : StopAt::endTime;
+    if (c.stopAt == StopAt::steadyState)
+    {
+        if (!d.found("steadyState"))
+            d.fail("stopAt", "stopAt steadyState needs a sub-dictionary steadyState { interval; discharge; surface; }");
+        const Dictionary& s = d.subDict("steadyState");
+        s.checkKeywords({"interval", "discharge", "surface", "checks", "xRange"});
+        auto& k = c.steadyState;
+        k.interval = s.getOrDefault<double>("interval", k.interval);
+        if (!(k.interval > 0.0)) s.fail("interval", "interval must be positive (s of simulated time)");
+        k.discharge = s.getOrDefault<double>("discharge", k.discharge);
+        if (!(k.discharge > 0.0)) s.fail("discharge", "discharge must be a positive fraction, e.g. 0.01");
+        k.surface = s.get<double>("surface");
+        if (!(k.surface > 0.0)) s.fail("surface", "surface must be a positive length in m, e.g. 0.05");
+        k.checks = s.getOrDefault<int>("checks", k.checks);
+        if (k.checks < 1) s.fail("checks", "checks must be at least 1");
+        if (s.found("xRange"))
+        {
+            const auto r = s.getNumbers("xRange", 2);
+            if (!(r[1] > r[0])) s.fail("xRange", "xRange (xmin xmax) needs xmax > xmin");
+            k.hasXRange = true;
+            k.xMin = r[0];
+            k.xMax = r[1];
+        }
+    }
+    else if (d.found("steadyState"))
+        d.fail("steadyState", "steadyState applies to stopAt steadyState only");
     c.endTime = d.get<double>("endTime");
     if (c.endTime <= c.startTime) d.fail("endTime", "endTime must be larger than startTime");
     d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime"}, "adjustableRunTime");

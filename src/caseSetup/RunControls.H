@@ -9,13 +9,30 @@
 namespace seep {
 
 enum class StartFrom { startTime, latestTime };
-enum class StopAt { endTime, writeNow, noWriteNow };
+enum class StopAt { endTime, writeNow, noWriteNow, steadyState };
+
+// `stopAt steadyState;` with the sub-dictionary `steadyState` (seepSphFoam's SteadyState.H):
+// every `interval` s the discharge through the inlets and outlets over that interval and the
+// free surface are compared with the previous check; steady when, `checks` times in a row, inflow
+// and outflow differ by at most `discharge` (relative) and the surface moved by at most `surface`
+// (m, RMS over the columns in xRange). endTime stays the upper bound.
+struct SteadyStateCriteria
+{
+    double interval = 5.0;
+    double discharge = 0.01;
+    double surface = 0.0; // m; required
+    int checks = 2;
+    bool hasXRange = false;
+    double xMin = 0.0, xMax = 0.0;
+};
 
 struct RunControls
 {
     StartFrom startFrom = StartFrom::startTime;
     double startTime = 0.0;
     double endTime = 1.0;
+    StopAt stopAt = StopAt::endTime;
+    SteadyStateCriteria steadyState;
     double writeInterval = 0.1; // seconds of simulated time (writeControl adjustableRunTime)
     int writePrecision = 17;    // significant digits of the field files (17: exact restart)
     int timePrecision = 6;      // digits of the time-directory names

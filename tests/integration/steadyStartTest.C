@@ -6,6 +6,8 @@
 #include "CaseRun.H"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 using namespace seep;
 using namespace seep::test;
@@ -66,5 +68,40 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
         EXPECT_LT(rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
                   0.25)
             << "at t = " << t << " s";
+    EXPECT_TRUE(c.nothingLost());
+}
+
+// stopAt steadyState (RunControls.H, seepSphFoam's SteadyState.H) on the same dam at dp = 1 m from
+// the steady state: the run must stop itself well before endTime, write the time it stopped at,
+// and by then carry Charny's discharge within the 5 % of DarcyDam at the three sections the
+// criterion watches (it only requires them to agree and to have stopped changing).
+TEST(DarcyDamFromSteadyState, StopsWhenSteady)
+{
+    CaseRun c("tutorials/seepage/rectangularDamDarcy", "darcyDamStopsWhenSteady");
+    c.append("system/blockParticlesDict", "dp 1;");
+    c.append("system/controlDict", "endTime 300;\nwriteInterval 100;\nlogInterval 100000;\nstopAt steadyState;\n"
+                                   "steadyState { interval 5; discharge 0.03; surface 0.1; checks 2; }");
+    c.replace("system/blockParticlesDict", "    dam\n    {\n        type    soil;",
+              "    damWater\n    {\n        type    fluid;\n        box     (0 0) ($damWidth $damHeight);\n"
+              "        surface seepPotentialFoam;\n    }\n    dam\n    {\n        type    soil;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+
+    const std::string reached = c.lastLogLine("seepSphFoam", "Steady state reached at Time = ");
+    ASSERT_FALSE(reached.empty()) << "the run did not stop at a steady state";
+    const double stop = std::stod(reached.substr(reached.find('=') + 1));
+    EXPECT_LT(stop, 150.0);
+    std::ostringstream name;
+    name << std::setprecision(6) << stop; // the case's timePrecision
+    EXPECT_TRUE(fs::exists(c.dir() / name.str() / "positions")) << "t = " << stop;
+
+    const std::string check = c.lastLogLine("seepSphFoam", "Steady-state check at Time = ");
+    std::istringstream in(check.substr(check.find("discharge") + 9));
+    const double charny = 0.1 * (10.0 * 10.0 - 2.0 * 2.0) / (2.0 * 5.0);
+    for (int k = 0; k < 3; ++k)
+    {
+        double q = 0.0;
+        in >> q;
+        EXPECT_NEAR(q, charny, 0.05 * charny) << check;
+    }
     EXPECT_TRUE(c.nothingLost());
 }

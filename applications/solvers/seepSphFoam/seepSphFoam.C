@@ -7,12 +7,14 @@
 #include "Arguments.H"
 #include "RunLog.H"
 #include "SolverCase.H"
+#include "SteadyState.H"
 #include "Droplets.H"
 #include "ParticleOrder.H"
 #include "SymplecticIntegrator.H"
 #include "VerletIntegrator.H"
 
 #include <iostream>
+#include <optional>
 
 using namespace seep;
 
@@ -27,6 +29,8 @@ int run(const Arguments& args)
     const bool exactDrag = c.settings.schemes.drag == DragIntegration::exact;
     const bool symplectic = c.settings.schemes.timeScheme == TimeScheme::symplectic;
     VerletIntegrator<2> verlet(c.settings.schemes.verletSteps);
+    std::optional<SteadyState> steady;
+    if (controls.stopAt == StopAt::steadyState) steady.emplace(controls.steadyState, c.time, sys);
 
     std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
               << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
@@ -71,10 +75,16 @@ int run(const Arguments& args)
         ++c.step;
 
         c.executeFunctions();
-        if (writeNow) c.writeTime();
-        if (c.step % controls.logInterval == 0 || writeNow)
+        const bool steadyNow = steady && steady->reached(c.time, sys, *c.rates, std::cout);
+        if (writeNow || steadyNow) c.writeTime();
+        if (c.step % controls.logInterval == 0 || writeNow || steadyNow)
             log.step(c.time, c.step, choice.dt, choice.limit, sys);
         log.advanced(c.time, sys);
+        if (steadyNow)
+        {
+            std::cout << "Steady state reached at Time = " << c.time << " (stopAt steadyState)\n\n";
+            break;
+        }
     }
     log.summary(c.time, c.step, sys);
     return 0;

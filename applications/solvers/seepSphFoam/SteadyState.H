@@ -1,0 +1,42 @@
+// stopAt steadyState (RunControls.H): decides when a run has reached its steady state, over the
+// width of xRange (else the soil's, else the domain's). Every step it samples the discharge
+// through three vertical sections at 1/4, 1/2 and 3/4 of that width (SectionFlow's estimate from
+// the particles); at every check, `interval` s apart, it compares the sections' means over the
+// interval with each other and with the previous check's, and the free surface (FreeSurface's
+// columns, spacing dp) with the previous check's. Steady when the three sections agree within
+// `discharge` (the water held neither grows nor shrinks), their mean changed by at most
+// `discharge` (relative), and the surface moved by at most `surface` m RMS, `checks` times in a
+// row. (The inlet/outlet counters are too coarse for this: a particle's volume dp^2 crossing in
+// an interval of 5 s is 5 % of the Darcy dam's discharge at dp = 0.5 m.)
+#pragma once
+
+#include "RateEvaluator.H"
+#include "RunControls.H"
+#include "System.H"
+
+#include <ostream>
+#include <vector>
+
+namespace seep {
+
+class SteadyState
+{
+public:
+    SteadyState(const SteadyStateCriteria& criteria, double startTime, const System<2>& sys);
+
+    // After each step: at a check time prints the check's figures to `log`; true once steady.
+    bool reached(double time, System<2>& sys, const RateEvaluator<2>& rates, std::ostream& log);
+
+private:
+    SteadyStateCriteria criteria_;
+    double lastCheck_;
+    double sections_[3];
+    double sums_[3] = {0.0, 0.0, 0.0};
+    long samples_ = 0;
+    double previousDischarge_ = -1.0; // mean of the sections at the last check (< 0: none yet)
+    std::vector<double> xs_, surface_; // surface_: heights at the last check (empty before it)
+    double yMin_, yMax_;
+    int passed_ = 0;
+};
+
+} // namespace seep
