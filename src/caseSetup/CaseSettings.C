@@ -74,7 +74,7 @@ SchemeSettings readSchemes(const Dictionary& d)
         s.artificialAlpha = v.getOrDefault<double>("artificial", 0.0);
         if (s.artificialAlpha < 0.0) v.fail("artificial", "the artificial viscosity alpha must not be negative");
     }
-    s.timeScheme = d.getWordOrDefault("timeIntegration", {"symplectic", "Verlet"}, "symplectic") == "Verlet"
+    s.timeScheme = d.getWordOrDefault("timeIntegration", {"symplectic", "Verlet"}, "Verlet") == "Verlet"
                        ? TimeScheme::verlet
                        : TimeScheme::symplectic;
     if (d.found("VerletSteps"))

@@ -21,9 +21,9 @@ struct SchemeSettings
     double delta = 0.05; // the scheme study of docs/accuracy.md (0.1 made the seepage surface sink)
     bool laminarViscosity = true;
     double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
-    TimeScheme timeScheme = TimeScheme::symplectic;
+    TimeScheme timeScheme = TimeScheme::verlet; // docs/accuracy.md: the symplectic scheme's errors at 0.4-0.55 of its CPU
     int verletSteps = 40; // DualSPHysics' VerletSteps
-    DragIntegration drag = DragIntegration::explicitEuler;
+    DragIntegration drag = DragIntegration::exact; // Verlet takes no other with a soil
 };
 
 } // namespace seep

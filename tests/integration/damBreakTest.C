@@ -2,6 +2,8 @@
 // H = 2a collapses in a tank 4 m wide, and the surge hits the far wall at t = 0.75 s. Checked:
 // the front against Martin and Moyce's (1952) measurements, no water through a wall, the density
 // within the band an impact can reach, and no energy created.
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 #include <algorithm>

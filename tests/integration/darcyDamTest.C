@@ -3,6 +3,8 @@
 // K = 0.1 m/s. The steady discharge per unit width is exactly Charny's
 // q = K (H1^2 - H2^2) / (2 L) = 0.96 m2/s, and the free surface leaves the downstream face at an
 // exit point above the tail water (a seepage face).
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 using namespace seep;

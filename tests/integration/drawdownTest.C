@@ -2,6 +2,8 @@
 // steady seepage under a 10 m reservoir; from 2 to 6 s the inlet's level falls to the tail water's
 // 2 m. The reservoir must empty through the inlet, follow the level, and the dam drain out of both
 // faces, with every particle accounted for.
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 #include <cmath>

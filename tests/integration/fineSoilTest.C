@@ -2,6 +2,8 @@
 // decay rate nu/k = 7500 1/s limits an explicit step to 6.7e-5 s, 5.6 times below the CFL step.
 // Integrated exactly per particle (dragIntegration exact) the run is stable at the CFL step and
 // gives the explicit scheme's answer.
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 #include "DragLaw.H"
 

@@ -3,6 +3,8 @@
 // 294 kPa and the water's density varies by g H1 / c0^2 = 0.96 % over the depth. Started dry, as
 // the paper's dam, and run for 240 s (the 10 m dam settles in about 50 s; the filling scales
 // with L^2/(K H1), three times longer here).
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 #include <cmath>

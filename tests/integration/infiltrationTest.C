@@ -5,6 +5,8 @@
 //     dz/dt = K (h + z) / z = K h0 / z,   z = sqrt(2 K h0 t)   (until z = h0 at 5 s),
 // and the pressure in the wetted soil is linear from rho g h at the surface to 0 at the front:
 //     p(d) = rho g h (1 - d / z)   at depth d < z.
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 #include <cmath>

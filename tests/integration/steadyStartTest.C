@@ -3,6 +3,8 @@
 // surface, with its pore pressure and Darcy velocity), so the run is steady from the first step.
 // Started dry, the same run needs about 45 s before its surface is within 0.2 m (RMS) of the
 // reference (measured 2026-12-13: RMS 4.9 m at 5 s, 1.24 m at 20 s, 0.18 m at 45 s).
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 #include <cmath>

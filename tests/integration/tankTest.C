@@ -1,5 +1,7 @@
 // Hydrostatic tank (tutorials/hydrostatic/tank at dp = 0.04 m): water 1 m deep at rest must stay
 // at rest with the hydrostatic pressure p = rho0 g (H - y).
+// Figures quoted below as measured come from the symplectic time integration, the default until
+// 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
 using namespace seep;

@@ -71,8 +71,11 @@ TEST(Schemes, VerletChoices)
     EXPECT_EQ(v.timeScheme, TimeScheme::verlet);
     EXPECT_EQ(v.verletSteps, 20);
     EXPECT_EQ(v.drag, DragIntegration::exact); // Verlet's default
-    EXPECT_EQ(schemes("").drag, DragIntegration::explicitEuler);
-    EXPECT_NE(errorOf([] { schemes("VerletSteps 20;\n"); }).find("system/sphSchemes:1: keyword 'VerletSteps'"),
+    EXPECT_EQ(schemes("").timeScheme, TimeScheme::verlet); // the default (docs/accuracy.md)
+    EXPECT_EQ(schemes("").drag, DragIntegration::exact);
+    EXPECT_EQ(schemes("timeIntegration symplectic;\n").drag, DragIntegration::explicitEuler);
+    EXPECT_NE(errorOf([] { schemes("timeIntegration symplectic;\nVerletSteps 20;\n"); })
+                  .find("system/sphSchemes:2: keyword 'VerletSteps'"),
               std::string::npos);
     EXPECT_NE(errorOf([] { schemes("timeIntegration Verlet;\nVerletSteps 0;\n"); }).find("at least 1"),
               std::string::npos);
