@@ -11,11 +11,11 @@ namespace seep {
 enum class StartFrom { startTime, latestTime };
 enum class StopAt { endTime, writeNow, noWriteNow, steadyState };
 
-// `stopAt steadyState;` with the sub-dictionary `steadyState` (seepSphFoam's SteadyState.H):
-// every `interval` s the discharge through the inlets and outlets over that interval and the
-// free surface are compared with the previous check; steady when, `checks` times in a row, inflow
-// and outflow differ by at most `discharge` (relative) and the surface moved by at most `surface`
-// (m, RMS over the columns in xRange). endTime stays the upper bound.
+// `stopAt steadyState;` with the sub-dictionary `steadyState` (the test itself: seepSphFoam's
+// SteadyState.H): every `interval` s the mean discharges of three sections across xRange and the
+// free surface over it are compared with the previous check's; steady when, `checks` times in a
+// row, the sections agree and their mean changed within `discharge` (relative) and the surface
+// moved by at most `surface` (m, RMS). endTime stays the upper bound.
 struct SteadyStateCriteria
 {
     double interval = 5.0;

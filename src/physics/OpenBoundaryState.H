@@ -133,7 +133,7 @@ void exchangeWithBuffers(System<D>& sys)
     const std::size_t n = f.size();
     std::vector<char>& remove = sys.removeFlags;
     remove.assign(n, 0);
-    for (std::size_t i = 0; i < n && !sys.boundaries.empty(); ++i)
+    for (std::size_t i = 0; i < n && !sys.boundaries.empty(); ++i) // the buffers' exchanges
     {
         const double volume = f.mass[i] / rho0;
         for (const OpenBoundary& b : sys.boundaries)

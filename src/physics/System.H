@@ -48,19 +48,13 @@ struct System
     {
         fluidCells.setGrid(domainMin, domainMax, support);
         const auto fixedGrid = [&](CellList<D>& cells, const std::vector<Vec<D>>& x) {
-            Vec<D> lo = domainMin, hi = domainMin;
-            if (!x.empty())
+            if (x.empty())
+                cells.setGrid(domainMin, domainMin, support); // one cell, never asked
+            else
             {
-                lo = hi = x[0];
-                for (const auto& xi : x)
-                {
-                    lo = lo.cwiseMin(xi);
-                    hi = hi.cwiseMax(xi);
-                }
-                lo -= Vec<D>::Constant(support);
-                hi += Vec<D>::Constant(support);
+                const auto [lo, hi] = boundingBox(x);
+                cells.setGrid(lo - Vec<D>::Constant(support), hi + Vec<D>::Constant(support), support);
             }
-            cells.setGrid(lo, hi, support);
             cells.build(x);
         };
         fixedGrid(wallCells, wall.x);

@@ -81,7 +81,7 @@ public:
                 // a wall relaxes water moving away from it to rho0 but not beyond (FluidForces.H);
                 // the update, not only the rate, must respect it: the base rho(n-1) may lie below
                 // rho0 where rho(n) did not
-                const double wallPart = (euler ? dt : tau) * f.drhodtWall[i];
+                const double wallPart = tau * f.drhodtWall[i];
                 if (wallPart < 0.0 && rhoNew < sys.constants.eos.rho0)
                     rhoNew = std::max(rhoNew, std::min(sys.constants.eos.rho0, rhoNew - wallPart));
                 f.rho[i] = rhoNew;

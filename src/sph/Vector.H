@@ -3,9 +3,25 @@
 
 #include <Eigen/Core>
 
+#include <utility>
+#include <vector>
+
 namespace seep {
 
 template<int D>
 using Vec = Eigen::Matrix<double, D, 1>;
+
+// The smallest box (lower, upper corner) holding every point of x; x must not be empty.
+template<int D>
+std::pair<Vec<D>, Vec<D>> boundingBox(const std::vector<Vec<D>>& x)
+{
+    Vec<D> lo = x.front(), hi = x.front();
+    for (const auto& xi : x)
+    {
+        lo = lo.cwiseMin(xi);
+        hi = hi.cwiseMax(xi);
+    }
+    return {lo, hi};
+}
 
 } // namespace seep

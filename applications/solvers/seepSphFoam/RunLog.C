@@ -28,11 +28,18 @@ Counts count(const System<2>& sys)
     return c;
 }
 
+// Every particle, as DualSPHysics counts them for particle-steps.
+double allParticles(const System<2>& sys)
+{
+    return double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
+}
+
 } // namespace
 
 RunLog::RunLog(double startTime, double endTime, int evaluationsPerStep)
-    : start_(startTime), end_(endTime), evaluationsPerStep_(evaluationsPerStep), wall0_(std::chrono::steady_clock::now()), lastProgress_(wall0_),
-      cpu0_(std::clock()), terminal_(isatty(STDERR_FILENO) != 0)
+    : start_(startTime), end_(endTime), evaluationsPerStep_(evaluationsPerStep),
+      wall0_(std::chrono::steady_clock::now()), lastProgress_(wall0_), cpu0_(std::clock()),
+      terminal_(isatty(STDERR_FILENO) != 0)
 {}
 
 double RunLog::executionTime() const { return double(std::clock() - cpu0_) / CLOCKS_PER_SEC; }
@@ -62,7 +69,7 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
 void RunLog::advanced(double time, const System<2>& sys)
 {
     ++steps_;
-    particleSteps_ += double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
+    particleSteps_ += allParticles(sys);
     if (!terminal_) return;
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - lastProgress_).count() < 0.5) return;
@@ -88,13 +95,12 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakBytes = 1024.0 * double(usage.ru_maxrss); // kB on Linux
-        const double particles = double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
         std::cout << std::setprecision(3) << "Performance: " << steps_ << " steps, "
                   << particleSteps_ / wall * 1e-6 << " million particle-steps/s (" << evaluationsPerStep_
                   << " rate evaluation" << (evaluationsPerStep_ > 1 ? "s" : "") << " a step), "
                   << std::lround(wall / double(steps_) * 1e6) << " us a step, " << omp_get_max_threads() << " thread"
                   << (omp_get_max_threads() > 1 ? "s" : "") << "; peak memory " << peakBytes / 1048576.0
-                  << " MB, " << std::lround(peakBytes / particles) << " bytes a particle\n";
+                  << " MB, " << std::lround(peakBytes / allParticles(sys)) << " bytes a particle\n";
     }
     std::cout << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\nEnd\n"

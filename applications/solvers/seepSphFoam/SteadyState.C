@@ -20,12 +20,9 @@ SteadyState::SteadyState(const SteadyStateCriteria& criteria, double startTime, 
     }
     else if (sys.hasSoil())
     {
-        x0 = x1 = sys.soil.x[0][0];
-        for (const auto& x : sys.soil.x)
-        {
-            x0 = std::min(x0, x[0]);
-            x1 = std::max(x1, x[0]);
-        }
+        const auto [lo, hi] = boundingBox(sys.soil.x);
+        x0 = lo[0];
+        x1 = hi[0];
     }
     for (double x = x0; x <= x1 + 1e-9 * sys.dp; x += sys.dp) xs_.push_back(x);
     for (int k = 0; k < 3; ++k) sections_[k] = x0 + 0.25 * (k + 1) * (x1 - x0);
@@ -46,11 +43,12 @@ bool SteadyState::reached(double time, System<2>& sys, const RateEvaluator<2>& r
         sums_[k] = 0.0;
     }
     samples_ = 0;
+    const bool first = surface_.empty(); // nothing to compare with yet
     const double qMean = (q[0] + q[1] + q[2]) / 3.0;
     const double scale = std::max(std::abs(qMean), 1e-300);
     const double spread = (qMax - qMin) / scale;
-    const double change = previousDischarge_ < 0.0 ? -1.0 : std::abs(qMean - previousDischarge_) / scale;
-    previousDischarge_ = std::max(qMean, 0.0);
+    const double change = std::abs(qMean - previousDischarge_) / scale;
+    previousDischarge_ = qMean;
 
     sys.fluidCells.build(sys.fluid.x);
     const std::vector<double> surface = FreeSurface<2>::surfaceHeights(sys, rates, xs_, yMin_, yMax_, 0.5);
@@ -58,22 +56,21 @@ bool SteadyState::reached(double time, System<2>& sys, const RateEvaluator<2>& r
 
     double sum = 0.0;
     long columns = 0;
-    for (std::size_t c = 0; c < surface.size() && !surface_.empty(); ++c)
+    for (std::size_t c = 0; c < surface.size() && !first; ++c)
         if (std::isfinite(surface[c]) && std::isfinite(surface_[c]))
         {
             sum += (surface[c] - surface_[c]) * (surface[c] - surface_[c]);
             ++columns;
         }
-    const bool first = surface_.empty();
     surface_ = surface;
     const double moved = columns > 0 ? std::sqrt(sum / double(columns)) : 0.0;
-    const bool dischargeSteady = spread <= criteria_.discharge && change >= 0.0 && change <= criteria_.discharge;
+    const bool dischargeSteady = spread <= criteria_.discharge && change <= criteria_.discharge;
     passed_ = !first && dischargeSteady && moved <= criteria_.surface ? passed_ + 1 : 0;
 
     log << std::setprecision(4) << "Steady-state check at Time = " << time << ": discharge " << q[0] << ' '
         << q[1] << ' ' << q[2] << " m2/s at x = " << sections_[0] << ' ' << sections_[1] << ' ' << sections_[2]
         << " (spread " << 100.0 * spread << " %, change "
-        << (change < 0.0 ? std::string("-") : std::to_string(100.0 * change)) << " %; tolerance "
+        << (first ? std::string("-") : std::to_string(100.0 * change)) << " %; tolerance "
         << 100.0 * criteria_.discharge << " %), surface moved "
         << (first ? std::string("-") : std::to_string(moved)) << " m RMS (tolerance " << criteria_.surface
         << " m): " << passed_ << " of " << criteria_.checks << "\n\n"

@@ -33,8 +33,8 @@ private:
     double sections_[3];
     double sums_[3] = {0.0, 0.0, 0.0};
     long samples_ = 0;
-    double previousDischarge_ = -1.0; // mean of the sections at the last check (< 0: none yet)
-    std::vector<double> xs_, surface_; // surface_: heights at the last check (empty before it)
+    double previousDischarge_ = 0.0;   // mean of the sections at the last check
+    std::vector<double> xs_, surface_; // surface_: heights at the last check (empty before the first)
     double yMin_, yMax_;
     int passed_ = 0;
 };
