@@ -38,6 +38,13 @@ PhysicalConstants readTransportProperties(const Dictionary& d)
 Eigen::Vector3d readGravity(const Dictionary& d)
 {
     d.checkKeywords({"dimensions", "value"});
+    if (d.found("dimensions")) // OpenFOAM's [kg m s K mol A cd]: an acceleration
+    {
+        std::string set;
+        for (const Token& t : d.entry("dimensions").tokens) set += (set.empty() ? "" : " ") + t.text;
+        if (set != "[ 0 1 -2 0 0 0 0 ]" && set != "[0 1 -2 0 0 0 0]")
+            d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; found '" + set + "'");
+    }
     const auto v = d.getNumbers("value", 3);
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }

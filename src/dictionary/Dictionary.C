@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <string_view>
@@ -14,6 +15,8 @@ namespace fs = std::filesystem;
 namespace seep {
 
 namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b);
 
 std::string located(const std::string& file, int line, const std::string& message)
 {
@@ -131,12 +134,24 @@ std::string shown(const std::vector<Token>& tokens, std::size_t begin = 0, std::
     return text;
 }
 
+// " (from $xInlet, line 21; $H1, line 17)" for a value with parts copied from macros: where each
+// macro's text was written
+std::string macroOrigin(const std::vector<Token>& tokens)
+{
+    std::string origin;
+    std::set<std::string> named;
+    for (const Token& t : tokens)
+        if (!t.macro.empty() && named.insert(t.macro).second)
+            origin += (origin.empty() ? " (from " : "; ") + t.macro + ", line " + std::to_string(t.where.line);
+    return origin.empty() ? "" : origin + ")";
+}
+
 // "found '...'" for the value of an entry
 std::string foundValue(const Entry& entry)
 {
     if (entry.isDict()) return "found a dictionary";
     if (entry.tokens.empty()) return "found nothing";
-    return "found '" + shown(entry.tokens) + "'";
+    return "found '" + shown(entry.tokens) + "'" + macroOrigin(entry.tokens);
 }
 
 std::string joined(const std::set<std::string>& words)
@@ -156,6 +171,8 @@ std::string readText(const fs::path& path, const std::string& errorFile, int err
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(errorFile, errorLine, subject + ": it does not exist");
     if (fs::is_directory(path, ec)) throw InputError(errorFile, errorLine, subject + ": it is a directory");
+    // A device or a pipe (/dev/zero, a FIFO) would be read without end.
+    if (!fs::is_regular_file(path, ec)) throw InputError(errorFile, errorLine, subject + ": it is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(errorFile, errorLine, subject + ": it cannot be opened (permissions?)");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -294,7 +311,14 @@ public:
     {
         std::vector<const Dictionary*> scopes; // open dictionaries for $macro lookup, outermost first
         std::vector<std::pair<fs::path, std::string>> includes; // files being read: canonical, as named
+        std::size_t copiedTokens = 0; // by macros so far, against maxCopiedTokens
     };
+
+    // Limits that keep a faulty file (found by tests/fuzz/dictionaryFuzzer.C) an error instead of a
+    // stack overflow or a runaway expansion: `a0 (1 2); a1 ($a0 $a0); a2 ($a1 $a1); ...` doubles at
+    // each line. Real cases nest a few levels and copy a few hundred tokens.
+    static constexpr std::size_t maxNesting = 64;
+    static constexpr std::size_t maxCopiedTokens = 1000000; // about 100 MB of tokens
 
     DictionaryParser(std::vector<Token> tokens, std::string file, Context& context)
         : tokens_(std::move(tokens)), file_(std::move(file)), context_(context)
@@ -353,6 +377,11 @@ private:
 
     void parseBody(Dictionary& dict, End end)
     {
+        if (context_.scopes.size() > maxNesting) { // the file's top level and maxNesting below it
+            throw InputError(dict.where_.file, dict.where_.line,
+                             "a dictionary nested deeper than " + std::to_string(maxNesting) +
+                                 " levels opens here (a missing '}'?)");
+        }
         context_.scopes.push_back(&dict);
         parseEntries(dict, end);
         context_.scopes.pop_back();
@@ -368,6 +397,8 @@ private:
     const Entry& resolve(const Token& macro) const;
     static const Entry* findScoped(const Dictionary& dict, const std::string& path);
     static void appendTokens(const Dictionary& dict, std::vector<Token>& out);
+    static std::size_t tokenCount(const Dictionary& dict);
+    void chargeCopy(const Token& macro, std::size_t tokens);
 };
 
 void DictionaryParser::parseEntries(Dictionary& into, End end)
@@ -461,8 +492,11 @@ std::vector<Token> DictionaryParser::parseValue(const Token& keyword, const std:
             open.pop_back();
         } else if (isMacro(*token)) {
             const Entry& macro = resolve(*token);
+            chargeCopy(*token, macro.isDict() ? tokenCount(*macro.dict) : macro.tokens.size());
+            const std::size_t first = value.size();
             if (macro.isDict()) appendTokens(*macro.dict, value);
             else value.insert(value.end(), macro.tokens.begin(), macro.tokens.end());
+            for (std::size_t k = first; k < value.size(); ++k) value[k].macro = token->text;
             continue;
         } else if (isDirective(*token)) {
             if (token->text == "#include") throw error(*token, "#include is only allowed where an entry may start");
@@ -479,6 +513,7 @@ std::shared_ptr<const Dictionary> DictionaryParser::dictionaryAlias()
     if (!macro || !isMacro(*macro) || !isPunct(peek(1), ';')) return nullptr;
     const Entry& target = resolve(*macro);
     if (!target.isDict()) return nullptr;
+    chargeCopy(*macro, tokenCount(*target.dict));
     take();
     take();
     return target.dict;
@@ -522,6 +557,7 @@ void DictionaryParser::merge(const Token& macro, Dictionary& into)
     if (!source) {
         throw error(macro, "macro '" + macro.text + "' standing as an entry must name a dictionary");
     }
+    chargeCopy(macro, tokenCount(*source));
     for (Entry entry : source->entries_) {
         if (entry.isDict()) entry.dict = std::make_shared<Dictionary>(renamed(*entry.dict, into.name_ + "/" + entry.keyword));
         into.add(std::move(entry));
@@ -543,7 +579,19 @@ const Entry& DictionaryParser::resolve(const Token& macro) const
     } else {
         for (auto scope = scopes.rbegin(); scope != scopes.rend() && !found; ++scope) found = findScoped(**scope, path);
     }
-    if (!found) throw error(macro, "undefined macro '" + macro.text + "'");
+    if (!found) {
+        std::set<std::string> defined;
+        for (const Dictionary* scope : scopes)
+            for (const Entry& e : scope->entries_) defined.insert(e.keyword);
+        // every keyword as near as the nearest: `$H2` with H1 and H22 defined names both
+        const std::string near = nearestWord(path, defined);
+        std::string suggestion;
+        if (!near.empty())
+            for (const std::string& d : defined)
+                if (editDistance(d, path) == editDistance(near, path))
+                    suggestion += (suggestion.empty() ? "; did you mean '$" : "' or '$") + d;
+        throw error(macro, "undefined macro '" + macro.text + "'" + (suggestion.empty() ? "" : suggestion + "'?"));
+    }
     found->usedAsMacro = true;
     return *found;
 }
@@ -573,6 +621,23 @@ void DictionaryParser::appendTokens(const Dictionary& dict, std::vector<Token>& 
         }
     }
     out.push_back(punctuation('}', dict.where_));
+}
+
+std::size_t DictionaryParser::tokenCount(const Dictionary& dict)
+{
+    std::size_t count = 2;
+    for (const Entry& entry : dict.entries_) count += 1 + (entry.isDict() ? tokenCount(*entry.dict) : entry.tokens.size() + 1);
+    return count;
+}
+
+void DictionaryParser::chargeCopy(const Token& macro, std::size_t tokens)
+{
+    context_.copiedTokens += tokens;
+    if (context_.copiedTokens > maxCopiedTokens) {
+        throw error(macro, "macro '" + macro.text + "': macros in this file expand to more than " +
+                               std::to_string(maxCopiedTokens) + " tokens (a macro that copies itself, doubled "
+                               "at each level?)");
+    }
 }
 
 std::vector<std::pair<std::string, Dictionary>> DictionaryParser::parseDictList(const Dictionary& owner,
@@ -653,8 +718,17 @@ bool Dictionary::isDict(const std::string& keyword) const
 const Entry& Dictionary::entry(const std::string& keyword) const
 {
     if (const Entry* entry = lookup(keyword)) return *entry;
-    throw InputError(where_.file, where_.line, "missing keyword '" + keyword + "' in dictionary '" + name_ + "'");
+    std::string hint;
+    for (const Entry& e : entries_) // a misspelling of it: a third of its letters wrong, or one
+        if (e.keyword != keyword && editDistance(e.keyword, keyword) <= std::max<std::size_t>(1, keyword.size() / 3))
+        {
+            hint = " (is '" + e.keyword + "' on line " + std::to_string(e.where.line) + " meant to be '" + keyword + "'?)";
+            break;
+        }
+    throw InputError(where_.file, where_.line, "missing keyword '" + keyword + "' in dictionary '" + name_ + "'" + hint);
 }
+
+std::string Dictionary::foundText(const std::string& keyword) const { return foundValue(entry(keyword)); }
 
 const Dictionary& Dictionary::subDict(const std::string& keyword) const
 {
@@ -677,6 +751,26 @@ void Dictionary::fail(const std::string& keyword, const std::string& message) co
     const SourcePosition& at = entry ? entry->where : where_;
     throw InputError(at.file, at.line, "keyword '" + keyword + "': " + message);
 }
+
+void Dictionary::warn(const std::string& keyword, const std::string& message) const
+{
+    if (keyword.empty()) return warnInput(where_.file, where_.line, "dictionary '" + name_ + "': " + message);
+    const Entry* entry = lookup(keyword);
+    const SourcePosition& at = entry ? entry->where : where_;
+    warnInput(at.file, at.line, "keyword '" + keyword + "': " + message);
+}
+
+namespace {
+int warningsGiven = 0;
+}
+
+void warnInput(const std::string& file, int line, const std::string& message)
+{
+    ++warningsGiven;
+    std::cerr << "Warning: " << located(file, line, message) << std::endl;
+}
+
+int inputWarningCount() { return warningsGiven; }
 
 void Dictionary::set(const std::string& keyword, const std::string& valueText)
 {
@@ -820,7 +914,7 @@ T Dictionary::get(const std::string& keyword) const
     bool outOfRange = false;
     if (std::optional<T> value = Value<T>::from(token, outOfRange)) return *value;
     fail(keyword, std::string(outOfRange ? "out of range for " : "expected ") + Value<T>::expected +
-                      ", found '" + shown(token) + "'");
+                      ", found '" + shown(token) + "'" + macroOrigin({token}));
 }
 
 template<class T>

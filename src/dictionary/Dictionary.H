@@ -45,6 +45,7 @@ struct Token
     Type type = Type::word;
     std::string text; // as written (strings without quotes)
     SourcePosition where;
+    std::string macro; // the `$name` it was copied from where it is used, if any (for messages)
 };
 
 class Dictionary;
@@ -85,6 +86,8 @@ public:
     bool isDict(const std::string& keyword) const;
     const Entry& entry(const std::string& keyword) const; // InputError if missing
     const Dictionary& subDict(const std::string& keyword) const; // InputError if missing / not a dict
+    // "found '<value>'" as the errors say it (with the macro it came from, if any), for callers' messages
+    std::string foundText(const std::string& keyword) const;
     std::vector<std::string> keys() const; // in file order
     const std::vector<Entry>& entries() const { return entries_; }
 
@@ -114,6 +117,8 @@ public:
 
     // An error about this dictionary or one of its entries (for range checks done by callers).
     [[noreturn]] void fail(const std::string& keyword, const std::string& message) const;
+    // The same as a warning (warnInput): the input is legal but probably not what was meant.
+    void warn(const std::string& keyword, const std::string& message) const;
 
     // Building in code (tests, defaults)
     void set(const std::string& keyword, const std::string& valueText);
@@ -127,6 +132,11 @@ private:
     const Entry* lookup(const std::string& keyword) const;
     void add(Entry entry); // a later duplicate keyword replaces the earlier one
 };
+
+// Prints "Warning: <file>:<line>: <message>" to stderr at once (the run's log holds it above the
+// run). Counted by inputWarningCount() for the summary at the end of a run.
+void warnInput(const std::string& file, int line, const std::string& message);
+int inputWarningCount();
 
 // Nearest of `candidates` to `word` by edit distance, or "" when none is within 3 edits.
 std::string nearestWord(const std::string& word, const std::set<std::string>& candidates);

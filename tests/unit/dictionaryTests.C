@@ -923,3 +923,45 @@ TEST(Dictionary, EntriesUsedAsMacrosAreNotUnknownKeywords)
               }()),
               "system/blockParticlesDict:2: unknown keyword 'levl'; valid keywords: block");
 }
+
+// Inputs that tests/fuzz/dictionaryFuzzer.C turned up: deep nesting overflowed the stack, macros
+// that double at each line exhausted the memory, an #include of a device never ended.
+TEST(Dictionary, NestingDeeperThan64LevelsIsAnError)
+{
+    std::string deep;
+    for (int i = 0; i < 64; ++i) deep += "a { ";
+    for (int i = 0; i < 64; ++i) deep += "} ";
+    EXPECT_NO_THROW(Dictionary::parse(deep, "system/deepDict"));
+    std::string tooDeep;
+    for (int i = 0; i < 20000; ++i) tooDeep += "a {\n";
+    EXPECT_EQ(what(parseError(tooDeep, "system/deepDict")),
+              "system/deepDict:65: a dictionary nested deeper than 64 levels opens here (a missing '}'?)");
+    // the same through dictionaries inside lists
+    std::string inLists = "a (";
+    for (int i = 0; i < 20000; ++i) inLists += " { b (";
+    EXPECT_NE(what(parseError(inLists)).find("nested deeper than 64 levels"), std::string::npos);
+}
+
+TEST(Dictionary, MacrosThatExpandWithoutBoundAreAnError)
+{
+    std::string doubling = "a0 (1 2 3 4 5 6 7 8 9 10);\n";
+    for (int i = 1; i < 30; ++i) {
+        const std::string m = " $a" + std::to_string(i - 1);
+        doubling += "a" + std::to_string(i) + " (" + m + m + m + m + ");\n";
+    }
+    EXPECT_EQ(what(parseError(doubling)),
+              "system/controlDict:9: macro '$a7': macros in this file expand to more than 1000000 tokens "
+              "(a macro that copies itself, doubled at each level?)");
+    std::string dicts = "d0 { x 1; y (1 2 3); }\n";
+    for (int i = 1; i < 30; ++i) {
+        const std::string m = " $d" + std::to_string(i - 1) + ";";
+        dicts += "d" + std::to_string(i) + " { a" + m + " b" + m + " c" + m + " }\n";
+    }
+    EXPECT_NE(what(parseError(dicts)).find("expand to more than 1000000 tokens"), std::string::npos);
+}
+
+TEST(Dictionary, IncludeOfADeviceIsAnError)
+{
+    EXPECT_EQ(what(parseError("#include \"/dev/zero\"\n")),
+              "system/controlDict:1: cannot read included file '/dev/zero': it is not a regular file");
+}
