@@ -1,9 +1,11 @@
 #include "ParticleBlocks.H"
 
+#include "BlockOverlaps.H"
 #include "SteadySolutionFile.H"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace seep {
 
@@ -14,7 +16,7 @@ const std::set<std::string> blockTypes{"fluid", "soil", "wall", "inlet", "outlet
 // `key (x0 y0) (x1 y1);` (also accepted inside one more pair of parentheses)
 std::vector<std::vector<double>> readCorners(const Dictionary& b, const std::string& key)
 {
-    const std::string usage = key + " takes two corners: " + key + " (xmin ymin) (xmax ymax);";
+    const std::string usage = key + " takes two corners: " + key + " (xmin ymin) (xmax ymax); " + b.foundText(key);
     std::vector<Token> tokens = b.entry(key).tokens;
     if (tokens.size() > 2 && tokens.front().text == "(" && tokens[1].text == "(")
         tokens = std::vector<Token>(tokens.begin() + 1, tokens.end() - 1);
@@ -152,7 +154,70 @@ void addSteadySeepageWater(ParticleTable& t, const Dictionary& b, const Box2& bo
         }
 }
 
+double readSpacing(const Dictionary& d)
+{
+    const double dp = d.get<double>("dp");
+    if (!(dp > 0.0)) d.fail("dp", "dp must be positive");
+    return dp;
+}
+
 int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.hOverDp - 1e-9)); }
+
+// A block thinner than the kernel support (2h) is a feature that dp does not resolve: its water,
+// pressure and drag come from particles that see mostly the outside. Legal (a thin layer of tail
+// water), hence a warning with the dp that would resolve it.
+void warnIfUnresolved(const Dictionary& b, const std::string& name, const std::string& what, double thickness,
+                      double dp, int support)
+{
+    const long layers = std::lround(thickness / dp);
+    if (layers >= support) return;
+    std::ostringstream m;
+    m << "block '" << name << "': " << what << " is " << layers << " dp thick, fewer than the " << support
+      << " dp of the kernel support (2h): dp = " << dp << " m does not resolve it; dp <= " << thickness / support
+      << " m would";
+    b.warn("box", m.str());
+}
+
+// The level of a fluid block is its free surface: the particles above it would start without pressure.
+void checkFluidLevel(const Dictionary& b, const Box2& box, double level, double dp)
+{
+    if (level < box.upper[1] - 0.5 * dp)
+    {
+        std::ostringstream m;
+        m << "level " << level << " lies " << (level < box.lower[1] ? "below the bottom" : "inside")
+          << " of the box (y from " << box.lower[1] << " to " << box.upper[1]
+          << "): the water above it would hang without pressure; the level is the free surface, at or above the "
+             "box's top (lower the box's top to the level)";
+        b.fail("level", m.str());
+    }
+}
+
+// An inlet or outlet level above the top of every soil block overtops the dam; one below all of
+// them does not reach it. Both legal, neither a seepage case. (A buffer whose top lies below its
+// level is a closed conduit: its level is a head, not a free surface.)
+void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box2>& soil,
+                    const std::vector<const Dictionary*>& dicts)
+{
+    if (soil.empty()) return;
+    double crest = soil.front().upper[1], base = soil.front().lower[1];
+    for (const Box2& s : soil) crest = std::max(crest, s.upper[1]), base = std::min(base, s.lower[1]);
+    for (std::size_t k = 0; k < open.size(); ++k)
+    {
+        const OpenBoundary& o = open[k];
+        double highest = o.level, lowest = o.level;
+        for (const auto& [t, l] : o.levelTable) highest = std::max(highest, l), lowest = std::min(lowest, l);
+        highest = std::min(highest, o.top); // under a top below its level the buffer is a closed conduit
+        const std::string key = o.levelTable.empty() ? "level" : "levelTable";
+        std::ostringstream m;
+        if (highest > crest + 0.5 * o.dp)
+            m << o.name << "'s level " << highest << " lies above the dam crest (y = " << crest
+              << ", the top of the soil blocks): water will flow over the dam";
+        else if (lowest < base)
+            m << o.name << "'s level " << lowest << " lies below the base of the soil blocks (y = " << base
+              << "): its water does not reach them";
+        if (!m.str().empty()) dicts[k]->warn(key, m.str());
+    }
+}
 
 } // namespace
 
@@ -166,10 +231,8 @@ std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& s
 
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings)
 {
-    d.checkKeywords({"dp", "blocks", "domain"});
     ParticleBlocks pb;
-    pb.dp = d.get<double>("dp");
-    if (!(pb.dp > 0.0)) d.fail("dp", "dp must be positive");
+    pb.dp = readSpacing(d);
     for (const auto& [name, b] : d.getDictList("blocks"))
     {
         const std::string type = b.getWord("type", blockTypes);
@@ -182,41 +245,54 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
         pb.hasDomain = true;
         pb.domain = Box2{{v[0][0], v[0][1]}, {v[1][0], v[1][1]}};
     }
+    // last: a parameter left unused by an error in a block (`box` broken, `$damHeight` unread) is
+    // reported after that error
+    d.checkKeywords({"dp", "blocks", "domain"});
     return pb;
 }
 
 ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings,
                                 const std::filesystem::path& caseDir)
 {
-    const ParticleBlocks pb = readParticleBlocks(d, settings);
-    const double dp = pb.dp;
+    const double dp = readSpacing(d);
     const auto& eos = settings.constants.eos;
     const double g = settings.g.norm();
     const double fluidMass = eos.rho0 * dp * dp;
     ParticleTable t;
     for (const auto& z : settings.zones) t.zoneNames.push_back(z.name);
     long id = 0;
+    const int support = supportLayers(settings);
+    std::vector<BlockRows> rows;
+    std::vector<Box2> soilBoxes;
+    std::vector<OpenBoundary> open;
+    const auto blockList = d.getDictList("blocks");
+    std::vector<const Dictionary*> openDicts;
 
     auto hydrostatic = [&](double level, double y, double& p, double& rho) {
         p = eos.rho0 * g * std::max(0.0, level - y);
         rho = eos.density(p);
     };
 
-    for (const auto& [name, b] : d.getDictList("blocks"))
+    for (const auto& [name, b] : blockList)
     {
         const std::string type = b.getWord("type", blockTypes);
+        if (!rows.empty()) rows.back().end = t.size();
+        rows.push_back({name, type, b.where(), t.size(), t.size()});
         if (type == "fluid")
         {
             b.checkKeywords({"type", "box", "level", "U", "surface"});
             const Box2 box = readBox(b);
             requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
             requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+            warnIfUnresolved(b, name, "its water", std::min(box.upper[0] - box.lower[0], box.upper[1] - box.lower[1]),
+                             dp, support);
             if (b.found("surface"))
             {
                 addSteadySeepageWater(t, b, box, caseDir, settings, dp, id);
                 continue;
             }
             const double level = b.getOrDefault<double>("level", box.upper[1]);
+            checkFluidLevel(b, box, level, dp);
             std::vector<double> u0{0.0, 0.0};
             if (b.found("U")) u0 = b.getNumbers("U", 2);
             for (double y : lattice(box.lower[1], box.upper[1], dp))
@@ -233,6 +309,9 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
             const Box2 box = readBox(b);
             requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
             requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+            warnIfUnresolved(b, name, "the soil", std::min(box.upper[0] - box.lower[0], box.upper[1] - box.lower[1]),
+                             dp, support);
+            soilBoxes.push_back(box);
             const SoilZone* zone = &soilZone(b, settings);
             const long zi = long(zone - settings.zones.data());
             for (double y : lattice(box.lower[1], box.upper[1], dp))
@@ -244,8 +323,11 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
         {
             b.checkKeywords({"type", "box", "sides", "layers"});
             Box2 box = readBox(b);
-            const int layers = b.getOrDefault<int>("layers", supportLayers(settings));
-            if (layers < 1) b.fail("layers", "layers must be at least 1");
+            const int layers = b.getOrDefault<int>("layers", support);
+            // Dummy particles must fill the support of the water at the wall (paper, section 2.4)
+            if (layers < support)
+                b.fail("layers", "a wall needs at least " + std::to_string(support) +
+                                     " layers to fill the kernel support (2h) of the water beside it");
             auto addWall = [&](const Box2& w) {
                 for (double y : lattice(w.lower[1], w.upper[1], dp))
                     for (double x : lattice(w.lower[0], w.upper[0], dp))
@@ -255,6 +337,8 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
             {
                 requireMultiple(b, "box", box.upper[0] - box.lower[0], dp);
                 requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
+                warnIfUnresolved(b, name, "the wall (unless another wall block backs it)",
+                                 std::min(box.upper[0] - box.lower[0], box.upper[1] - box.lower[1]), dp, support);
                 addWall(box);
                 continue;
             }
@@ -283,7 +367,13 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
         }
         else // inlet or outlet buffer
         {
-            const OpenBoundary o = readOpenBoundary(name, b, dp, supportLayers(settings));
+            const OpenBoundary o = readOpenBoundary(name, b, dp, support);
+            open.push_back(o);
+            openDicts.push_back(&b);
+            if (std::lround((std::min(o.level, o.top) - o.base) / dp) < support)
+                b.warn(o.levelTable.empty() ? "level" : "levelTable",
+                       "the water column of " + name + " (level - base) is fewer than the " + std::to_string(support) +
+                           " dp of the kernel support (2h): dp does not resolve it");
             // the rows that refillBuffer (OpenBoundaryState.H) keeps full during the run
             for (int r = 0; r < o.rows(); ++r)
                 for (int k = 0; k < o.layers; ++k)
@@ -295,6 +385,10 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
                 }
         }
     }
+    if (!rows.empty()) rows.back().end = t.size();
+    readParticleBlocks(d, settings); // the domain and the keywords, once every block has been read
+    checkBlockOverlaps(t, rows, dp);
+    warnAboutCrest(open, soilBoxes, openDicts);
     return t;
 }
 

@@ -1,4 +1,5 @@
 // Function objects measured on particle sets whose answer is known exactly.
+#include "FunctionObject.H"
 #include "SectionFlow.H"
 
 #include <gtest/gtest.h>
@@ -55,4 +56,41 @@ TEST(SectionFlow, CountsWaterOnly)
     System<2> sys = channel(0.1, 1.0, [](double) { return 1.0; });
     for (auto& k : sys.fluid.kind) k = Kind::inlet;
     EXPECT_EQ(SectionFlow<2>::discharge(sys, 2.0), 0.0);
+}
+
+// Sample points are checked against the particles before the run: beside or below all of them an
+// error (it would never see water), above all of them a warning (water may rise there).
+TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
+{
+    const System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; }); // x 0.05 .. 3.95, y -0.35 .. 0.95
+    const auto make = [&](const std::string& text) {
+        return makeFunctionObjects(Dictionary::parse(text, "system/controlDict"), "/nonexistent", 0.0, 1.0, 6, sys);
+    };
+    const auto errorOf = [&](const std::string& text) {
+        try
+        {
+            make(text);
+        }
+        catch (const InputError& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(errorOf("probes { type probes; fields (p); probeLocations ((1 0.5 0)\n (5 0.5 0)); }"),
+              "system/controlDict:1: keyword 'probeLocations': probe 1 at (5 0.5 0) lies outside the case's particles "
+              "(x from 0.05 to 3.95, y from -0.35 to 0.95): it would never sample water");
+    EXPECT_NE(errorOf("probes { type probes; fields (p); probeLocations ((1 -2 0)); }").find("probe 0 at (1 -2 0) lies "
+                                                                                           "outside"),
+              std::string::npos);
+    EXPECT_NE(errorOf("q { type sectionFlow; sections (1 -3); }").find("section x = -3 lies outside"), std::string::npos);
+    EXPECT_NE(errorOf("s { type freeSurface; xRange (5 6); }").find("keyword 'xRange': xRange (5"), std::string::npos);
+
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(make("probes { type probes; fields (p); probeLocations ((1 0.5 0) (1 3 0)); }").size(), 1u);
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    EXPECT_NE(warnings.find("Warning: system/controlDict:1: keyword 'probeLocations': probe 1 at (1 3 0) lies above "
+                            "every particle of the case"),
+              std::string::npos)
+        << warnings;
 }

@@ -53,10 +53,11 @@ public:
     void executeFunctions(bool force = false);
     // Next time at which fields are written (a multiple of writeInterval after startTime).
     double nextWriteTime() const;
+    long startStep() const { return startStep_; } // the step count this run started at
 
 private:
     std::optional<VtkSeries> vtk_;
-    long startStep_ = 0; // the step count this run started at
+    long startStep_ = 0;
     std::vector<std::string> zoneNames() const; // of constant/porousProperties, as time directories index them
     void setUp(); // the rates, the neighbour grids and the function objects, once sys is built
     std::vector<std::string> written_; // time directories written by this run (for purgeWrite)

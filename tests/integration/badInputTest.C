@@ -1,0 +1,124 @@
+// Every one-line entry of the Darcy dam's dictionaries broken in two ways, one at a time: the
+// keyword misspelt (a letter doubled) and the value replaced by a word that no entry takes.
+// Each must stop the application that reads the file (blockParticles for blockParticlesDict,
+// seepSphFoam for the rest) with exit code 1 and an error that names the file, a line and the
+// keyword, and
+// leave every file of the case as it was (the case has run to 1 s first: time directories,
+// postProcessing and VTK exist). The counts go to docs/reliability.md.
+#include "CaseRun.H"
+
+#include <map>
+#include <regex>
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+// size and contents of every file of the case
+std::map<std::string, std::string> snapshot(const fs::path& dir)
+{
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = CaseRun::readText(e.path());
+    return files;
+}
+
+struct Mutation
+{
+    std::string file; // relative to the case
+    int line;         // 1-based
+    std::string text; // the line as broken
+    std::string keyword; // as written after the break (misspelt, or the original)
+};
+
+// The one-line entries `keyword value;` of a dictionary outside its FoamFile header.
+std::vector<Mutation> mutationsOf(const fs::path& caseDir, const std::string& file)
+{
+    std::vector<Mutation> out;
+    std::istringstream in(CaseRun::readText(caseDir / file));
+    const std::regex entry(R"(^(\s*)([A-Za-z][A-Za-z0-9_]*)(\s+)([^;{}]*[^;{}\s])(\s*;.*)$)");
+    bool header = false;
+    int n = 0;
+    for (std::string line; std::getline(in, line);)
+    {
+        ++n;
+        if (line.find("FoamFile") != std::string::npos) header = true;
+        if (header)
+        {
+            if (line.find('}') != std::string::npos) header = false;
+            continue;
+        }
+        std::smatch m;
+        if (!std::regex_match(line, m, entry)) continue;
+        std::string misspelt = m[2].str();
+        misspelt.insert(misspelt.size() / 2, 1, misspelt[misspelt.size() / 2]);
+        out.push_back({file, n, m[1].str() + misspelt + m[3].str() + m[4].str() + m[5].str(), misspelt});
+        out.push_back({file, n, m[1].str() + m[2].str() + m[3].str() + "notAValue" + m[5].str(), m[2].str()});
+    }
+    return out;
+}
+
+std::string replaceLine(const std::string& text, int line, const std::string& with)
+{
+    std::istringstream in(text);
+    std::string out;
+    int n = 0;
+    for (std::string l; std::getline(in, l);) out += (++n == line ? with : l) + "\n";
+    return out;
+}
+
+} // namespace
+
+TEST(BadInput, EveryEntryBrokenStopsWithItsFileAndLineAndTouchesNothing)
+{
+    CaseRun c("tutorials/seepage/rectangularDamDarcy", "badInput");
+    // changed in place: an entry appended would shadow the line that a mutation breaks
+    c.replace("system/blockParticlesDict", "dp              0.25;", "dp              0.5; ");
+    c.replace("system/controlDict", "endTime         100;", "endTime         1;  ");
+    c.replace("system/controlDict", "writeInterval   5;", "writeInterval   0.5;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    for (const char* log : {"log.seepPotentialFoam", "log.blockParticles", "log.seepSphFoam"}) fs::remove(c.dir() / log);
+    const auto before = snapshot(c.dir());
+
+    std::vector<Mutation> mutations;
+    for (const char* file : {"system/controlDict", "system/sphSchemes", "system/blockParticlesDict",
+                             "constant/transportProperties", "constant/porousProperties", "constant/g"})
+    {
+        const auto m = mutationsOf(c.dir(), file);
+        mutations.insert(mutations.end(), m.begin(), m.end());
+    }
+    EXPECT_GT(mutations.size(), 60u);
+    RecordProperty("mutations", int(mutations.size()));
+    const fs::path log = c.dir().parent_path() / "badInput.log";
+    int stopped = 0;
+    for (const Mutation& m : mutations)
+    {
+        SCOPED_TRACE(m.file + ":" + std::to_string(m.line) + ": " + m.text);
+        const std::string original = CaseRun::readText(c.dir() / m.file);
+        std::ofstream(c.dir() / m.file) << replaceLine(original, m.line, m.text);
+        const std::string app = m.file == "system/blockParticlesDict" ? "blockParticles" : "seepSphFoam";
+        const std::string cmd = "OMP_NUM_THREADS=1 " + std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " +
+                                c.dir().string() + " > " + log.string() + " 2>&1";
+        const int status = std::system(cmd.c_str());
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        std::ofstream(c.dir() / m.file) << original;
+        const std::string output = CaseRun::readText(log);
+        EXPECT_EQ(code, 1) << output;
+        // "<case>/<file>:<line>: ..." (a macro's value is reported where it is used: another line)
+        const std::string located = (c.dir() / m.file).string() + ":";
+        EXPECT_NE(output.find(located), std::string::npos) << output;
+        EXPECT_NE(output.find("FATAL ERROR in input"), std::string::npos) << output;
+        // the keyword named: as itself, or as the macro `$keyword` where its value is used
+        EXPECT_TRUE(output.find("'" + m.keyword + "'") != std::string::npos ||
+                    output.find("$" + m.keyword) != std::string::npos)
+            << output;
+        stopped += code == 1;
+        const auto after = snapshot(c.dir());
+        for (const auto& [name, text] : after)
+            EXPECT_TRUE(before.count(name) && before.at(name) == text) << name << " changed or appeared";
+        for (const auto& [name, text] : before) EXPECT_TRUE(after.count(name)) << name << " was removed";
+    }
+    RecordProperty("stopped", stopped);
+    std::cout << mutations.size() << " broken entries, " << stopped << " stopped with file and line\n";
+}

@@ -1,0 +1,147 @@
+// The checks of system/blockParticlesDict before anything is written (ParticleBlocks.C,
+// BlockOverlaps.C): errors name the file, the line and the keyword; warnings go to stderr.
+#include "ParticleBlocks.H"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+using namespace seep;
+
+namespace {
+
+// the paper's dam: its constants and zones; the kernel support 2h is 3 dp (h = 1.5 dp)
+const std::filesystem::path damCase = std::filesystem::path(SEEPSPH_SOURCE_DIR) / "tutorials/seepage/rectangularDam";
+
+std::string errorOf(const std::function<void()>& action)
+{
+    try
+    {
+        action();
+    }
+    catch (const InputError& e)
+    {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return "";
+}
+
+ParticleTable generate(const std::string& blocks, double dp = 0.5)
+{
+    const CaseSettings settings = readCaseSettings(damCase);
+    const std::string text = "dp " + std::to_string(dp) + ";\nblocks\n(\n" + blocks + ");\n";
+    return generateParticles(Dictionary::parse(text, "system/blockParticlesDict"), settings, damCase);
+}
+
+// What generate() printed to stderr.
+std::string warningsOf(const std::string& blocks, double dp = 0.5)
+{
+    testing::internal::CaptureStderr();
+    generate(blocks, dp);
+    return testing::internal::GetCapturedStderr();
+}
+
+const std::string base = "    base { type wall; box (-8 0) (8 12); sides (bottom); layers 4; }\n";
+
+} // namespace
+
+TEST(BlockChecks, OverlappingWaterBlocksAreAnError)
+{
+    const std::string blocks = "    left  { type fluid; box (-4 0) (0 4); }\n"
+                               "    right { type fluid; box (-2 0) (2 4); }\n" + base;
+    EXPECT_EQ(errorOf([&] { generate(blocks); }),
+              "system/blockParticlesDict:5: blocks 'left' (fluid, line 4) and 'right' (fluid) overlap: 32 particles "
+              "of 'right' lie closer than 0.75 dp to those of 'left', one at (-1.75 0.25). Only water may share space "
+              "with soil (its pores); move or shrink one of the boxes");
+}
+
+TEST(BlockChecks, ShiftedLatticesOverlapToo)
+{
+    // the right block's lattice shifted by dp/2 along both axes: in the overlap its particles lie
+    // dp/sqrt(2) from the left block's, never on them: 3 columns of 8 (x = -1, -0.5, 0; y = 0.5 .. 4)
+    const std::string blocks = "    left  { type fluid; box (-4 0) (0 4); }\n"
+                               "    right { type fluid; box (-1.25 0.25) (0.75 4.25); }\n" + base;
+    EXPECT_NE(errorOf([&] { generate(blocks); }).find("blocks 'left' (fluid, line 4) and 'right' (fluid) overlap: 24 "),
+              std::string::npos)
+        << errorOf([&] { generate(blocks); });
+    // an overlap of a quarter spacing leaves them 0.75 dp apart: the least that is not reported
+    EXPECT_NO_THROW(generate("    left  { type fluid; box (-4 0) (0 4); }\n"
+                             "    right { type fluid; box (-0.125 0) (1.875 4); }\n" + base));
+    // a soil block inside a wall
+    EXPECT_NE(errorOf([&] { generate("    dam { type soil; box (0 -1) (5 5); zone dam; }\n" + base); })
+                  .find("blocks 'dam' (soil, line 4) and 'base' (wall) overlap"),
+              std::string::npos);
+}
+
+TEST(BlockChecks, TouchingBlocksAndWaterInSoilAreNot)
+{
+    const std::string blocks = "    reservoir { type fluid; box (-4 0) (0 4); }\n"
+                               "    damWater  { type fluid; box (0 0) (5 4); }\n" // in the dam's pores
+                               "    dam       { type soil; box (0 0) (5 10); zone dam; }\n" + base;
+    ParticleTable t;
+    EXPECT_NO_THROW(t = generate(blocks));
+    EXPECT_EQ(t.size(), std::size_t(8 * 8 + 10 * 8 + 10 * 20 + 32 * 4));
+}
+
+TEST(BlockChecks, WallsThinnerThanTheKernelSupportAreAnError)
+{
+    EXPECT_EQ(errorOf([&] { generate("    base { type wall; box (-8 0) (8 12); sides (bottom); layers 2; }\n"); }),
+              "system/blockParticlesDict:4: keyword 'layers': a wall needs at least 3 layers to fill the kernel "
+              "support (2h) of the water beside it");
+    // a filled box one particle thick may be backed by another wall block: a warning
+    const std::string warnings = warningsOf("    plate { type wall; box (-8 -0.5) (8 0); }\n");
+    EXPECT_NE(warnings.find("Warning: system/blockParticlesDict:4: keyword 'box': block 'plate': the wall (unless "
+                            "another wall block backs it) is 1 dp thick, fewer than the 3 dp of the kernel support"),
+              std::string::npos)
+        << warnings;
+}
+
+TEST(BlockChecks, AFluidLevelBelowTheTopOfItsBoxIsAnError)
+{
+    EXPECT_EQ(errorOf([&] { generate("    water { type fluid; box (-4 0) (0 4); level 3; }\n" + base); }),
+              "system/blockParticlesDict:4: keyword 'level': level 3 lies inside of the box (y from 0 to 4): the "
+              "water above it would hang without pressure; the level is the free surface, at or above the box's top "
+              "(lower the box's top to the level)");
+    EXPECT_NE(errorOf([&] { generate("    water { type fluid; box (-4 1) (0 4); level 0.5; }\n" + base); })
+                  .find("level 0.5 lies below the bottom of the box"),
+              std::string::npos);
+    // above the top: a block under pressure (below a lid, say), legal
+    EXPECT_NO_THROW(generate("    water { type fluid; box (-4 0) (0 4); level 6; }\n" + base));
+}
+
+TEST(BlockChecks, UnresolvedFeaturesAreWarnings)
+{
+    // 2 m of tail water at dp 1: two particles deep, the support is three
+    const std::string warnings = warningsOf("    tail { type fluid; box (5 0) (8 2); }\n" + base, 1.0);
+    EXPECT_NE(warnings.find("Warning: system/blockParticlesDict:4: keyword 'box': block 'tail': its water is 2 dp "
+                            "thick, fewer than the 3 dp of the kernel support (2h): dp = 1 m does not resolve it; "
+                            "dp <= 0.666667 m would"),
+              std::string::npos)
+        << warnings;
+    EXPECT_EQ(warningsOf("    tail { type fluid; box (5 0) (8 2); }\n" + base, 0.5), "");
+}
+
+TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
+{
+    const std::string dam = "    dam { type soil; box (0 0) (5 10); zone dam; }\n" + base;
+    std::string warnings = warningsOf(dam + "    up { type inlet; plane -7; level 11; layers 4; }\n");
+    EXPECT_NE(warnings.find("Warning: system/blockParticlesDict:6: keyword 'level': up's level 11 lies above the dam "
+                            "crest (y = 10, the top of the soil blocks): water will flow over the dam"),
+              std::string::npos)
+        << warnings;
+    // a level table that rises above it
+    warnings = warningsOf(dam + "    up { type inlet; plane -7; levelTable ((0 8) (10 12)); layers 4; }\n");
+    EXPECT_NE(warnings.find("keyword 'levelTable': up's level 12 lies above the dam crest"), std::string::npos)
+        << warnings;
+    // a closed conduit: its level is a head
+    EXPECT_EQ(warningsOf(dam + "    up { type inlet; plane -7; level 11; top 10; layers 4; }\n"), "");
+    // below the soil's base (a dam on a raised foundation)
+    warnings = warningsOf("    dam { type soil; box (0 3) (5 10); zone dam; }\n" + base +
+                          "    up { type inlet; plane -7; level 2; layers 4; }\n");
+    EXPECT_NE(warnings.find("up's level 2 lies below the base of the soil blocks (y = 3): its water does not reach "
+                            "them"),
+              std::string::npos)
+        << warnings;
+}
