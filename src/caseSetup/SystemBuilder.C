@@ -126,6 +126,7 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     {
         sys.domainMin = Vec<2>(blocks.domain.lower[0], blocks.domain.lower[1]);
         sys.domainMax = Vec<2>(blocks.domain.upper[0], blocks.domain.upper[1]);
+        sys.removeOutsideDomain = true;
     }
     else
     {

@@ -2,6 +2,8 @@
 // each rate evaluation, and exchange water with them after each step.
 #pragma once
 
+#include "Divergence.H"
+
 #include "System.H"
 #include "WallContact.H"
 
@@ -160,8 +162,8 @@ void exchangeWithBuffers(System<D>& sys)
         }
     }
 
-    long lost = 0, intoWalls = 0, putBack = 0, removed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : lost, intoWalls, putBack, removed)
+    long lost = 0, intoWalls = 0, putBack = 0, removed = 0, escaped = -1;
+#pragma omp parallel for schedule(static) reduction(+ : lost, intoWalls, putBack, removed) reduction(max : escaped)
     for (long i = 0; i < long(n); ++i)
     {
         if (remove[i] || f.kind[i] != Kind::fluid)
@@ -171,7 +173,9 @@ void exchangeWithBuffers(System<D>& sys)
         }
         for (int dim = 0; dim < D; ++dim)
             if (!(f.x[i][dim] >= sys.domainMin[dim] && f.x[i][dim] <= sys.domainMax[dim])) remove[i] = 1;
-        if (remove[i])
+        if (remove[i] && !sys.removeOutsideDomain)
+            escaped = i;
+        else if (remove[i])
             ++lost;
         else
             switch (keepOutOfWalls(sys, std::size_t(i)))
@@ -184,6 +188,14 @@ void exchangeWithBuffers(System<D>& sys)
                 break;
             }
         removed += remove[i];
+    }
+    if (escaped >= 0)
+    {
+        std::ostringstream m;
+        m << particleState(f, std::size_t(escaped)) << ": it left the domain box (" << sys.domainMin.transpose()
+          << ") to (" << sys.domainMax.transpose()
+          << "), through a wall or flung out (give `domain` in blockParticlesDict to remove such water instead)";
+        throw DivergenceError(m.str(), escaped);
     }
     k.lost += lost;
     k.intoWalls += intoWalls;

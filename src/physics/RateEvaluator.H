@@ -3,6 +3,7 @@
 // system/sphSchemes, and compiled together into one fused pass (FluidForces).
 #pragma once
 
+#include "Divergence.H"
 #include "FluidForces.H"
 #include "OpenBoundaryState.H"
 #include "SchemeSettings.H"
@@ -10,6 +11,7 @@
 #include "WallPressure.H"
 
 #include <memory>
+#include <string>
 #include <variant>
 
 namespace seep {
@@ -23,6 +25,8 @@ public:
     // The kernel, for post-processing (probes, free surface).
     virtual double W(double r) const = 0;
     virtual double support() const = 0;
+    // The rates of water particle i term by term, at the state of the last evaluate() (Divergence.H).
+    virtual std::string explain(const System<D>& sys, std::size_t i) const = 0;
 };
 
 template<int D, class Kernel, class Diffusion, class Laminar, class Artificial>
@@ -49,6 +53,10 @@ public:
     }
     double W(double r) const override { return forces_.kernel.W(r); }
     double support() const override { return forces_.kernel.support(); }
+    std::string explain(const System<D>& sys, std::size_t i) const override
+    {
+        return explainDivergence(sys, forces_, i);
+    }
 
 private:
     FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces_;

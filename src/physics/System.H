@@ -32,8 +32,12 @@ struct System
     double h = 0.15;
     long nextId = 0;
 
-    // Box that particles may not leave; a particle found outside is removed and counted lost.
+    // Box that water may not leave. Given in blockParticlesDict (`domain`), it is where the
+    // case's interest ends: water beyond it is removed and counted lost. Left automatic (the
+    // particles' box with margins), water beyond it escaped through a wall or was flung out:
+    // the run diverged (exchangeWithBuffers throws DivergenceError).
     Vec<D> domainMin = Vec<D>::Zero(), domainMax = Vec<D>::Zero();
+    bool removeOutsideDomain = false;
 
     CellList<D> fluidCells, soilCells;
     CellList<D, 1> wallCells;

@@ -7,6 +7,7 @@
 //            explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only
 #pragma once
 
+#include "Divergence.H"
 #include "SoilCoupling.H"
 #include "System.H"
 
@@ -34,12 +35,6 @@ struct TimeStepChoice
     double maxSpeed = 0.0;
 };
 
-// A fluid particle whose state is not finite: the run cannot go on.
-class DivergenceError : public std::runtime_error
-{
-public:
-    using std::runtime_error::runtime_error;
-};
 
 template<int D>
 TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& c, bool laminar, bool explicitDrag)
@@ -54,6 +49,7 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
     {
         const double speed = f.v[i].norm();
         if (!std::isfinite(speed) || !std::isfinite(f.rho[i]) || !(f.rho[i] > 0.0)) bad = i;
+        if (f.kind[i] == Kind::fluid && outsideDensityBand(f.rho[i], eos.rho0)) bad = i;
         vMax = std::max(vMax, speed);
         if (f.kind[i] != Kind::fluid) continue;
         cvMax = std::max(cvMax, eos.soundSpeed(f.rho[i]) + speed);
@@ -66,11 +62,12 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
     }
     if (bad >= 0)
     {
-        std::ostringstream m;
-        m << "particle " << f.id[bad] << " at (" << f.x[bad].transpose() << ") has velocity ("
-          << f.v[bad].transpose() << "), density " << f.rho[bad] << ", acceleration ("
-          << f.dvdt[bad].transpose() << ")";
-        throw DivergenceError(m.str());
+        const bool band = std::isfinite(f.rho[bad]) && f.rho[bad] > 0.0 && outsideDensityBand(f.rho[bad], eos.rho0);
+        throw DivergenceError(particleState(f, std::size_t(bad)) +
+                                  (band ? " (outside the band rho0 (1 +- " + std::to_string(densityBand).substr(0, 3) +
+                                              ") of weak compressibility)"
+                                        : " (not a finite, positive state)"),
+                              bad);
     }
 
     TimeStepChoice choice;

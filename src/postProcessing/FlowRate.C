@@ -1,6 +1,7 @@
 #include "FlowRate.H"
 
 #include <iomanip>
+#include <sstream>
 
 namespace seep {
 
@@ -8,7 +9,7 @@ template<>
 FlowRate<2>::FlowRate(const std::string& name, const std::filesystem::path& dir, double interval,
                       double startTime, const System<2>& sys)
     : FunctionObject<2>(name, interval, startTime), lastTime_(startTime), lastIn_(sys.counters.volumeIn),
-      lastOut_(sys.counters.volumeOut), dir_(dir)
+      lastOut_(sys.counters.volumeOut), out_(dir / "flowRate.dat")
 {}
 
 template<>
@@ -16,17 +17,17 @@ void FlowRate<2>::write(double time, const System<2>& sys, const RateEvaluator<2
 {
     const double dt = time - lastTime_;
     if (!(dt > 0.0)) return;
-    if (!out_.is_open()) // opened at the first write: a bad input writes nothing
+    std::ostringstream line;
+    if (!out_.started())
     {
-        std::filesystem::create_directories(dir_);
-        out_.open(dir_ / "flowRate.dat");
-        out_ << "# discharge per unit width [m2/s] through the inlet and outlet planes,\n"
+        line << "# discharge per unit width [m2/s] through the inlet and outlet planes,\n"
              << "# averaged over the interval that ends at Time\n"
              << "# Time inflow outflow\n";
     }
     const double qIn = (sys.counters.volumeIn - lastIn_) / dt;
     const double qOut = (sys.counters.volumeOut - lastOut_) / dt;
-    out_ << std::setprecision(8) << time << ' ' << qIn << ' ' << qOut << std::endl;
+    line << std::setprecision(8) << time << ' ' << qIn << ' ' << qOut << '\n';
+    out_.append(line.str());
     lastTime_ = time;
     lastIn_ = sys.counters.volumeIn;
     lastOut_ = sys.counters.volumeOut;

@@ -5,7 +5,7 @@
 
 #include "FunctionObject.H"
 
-#include <fstream>
+#include "TimeSeriesFile.H"
 
 namespace seep {
 
@@ -18,9 +18,8 @@ public:
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
 private:
-    std::ofstream out_;
     double lastTime_, lastIn_, lastOut_;
-    std::filesystem::path dir_;
+    TimeSeriesFile out_;
 };
 
 } // namespace seep

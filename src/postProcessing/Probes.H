@@ -6,7 +6,7 @@
 #include "FunctionObject.H"
 #include "Interpolation.H"
 
-#include <fstream>
+#include "TimeSeriesFile.H"
 
 namespace seep {
 
@@ -21,8 +21,7 @@ public:
 private:
     std::vector<Vec<D>> points_;
     bool writeP_ = false, writeU_ = false;
-    std::filesystem::path dir_;
-    std::ofstream p_, U_;
+    TimeSeriesFile p_, U_;
 };
 
 } // namespace seep

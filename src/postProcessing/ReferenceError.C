@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace seep {
 
@@ -11,7 +12,7 @@ template<>
 ReferenceError<2>::ReferenceError(const std::string& name, const Dictionary& d, const std::filesystem::path& caseDir,
                                   const std::filesystem::path& dir, double interval, double startTime,
                                   const System<2>& sys)
-    : FunctionObject<2>(name, interval, startTime), dir_(dir)
+    : FunctionObject<2>(name, interval, startTime), out_(dir / "referenceError.dat")
 {
     d.checkKeywords({"type", "writeInterval", "writeControl", "columns", "threshold"});
     const int columns = d.getOrDefault<int>("columns", 100);
@@ -76,17 +77,17 @@ template<>
 void ReferenceError<2>::write(double time, const System<2>& sys, const RateEvaluator<2>& kernel)
 {
     const ReferenceDistance r = distance(sys, kernel);
-    if (!out_.is_open()) // opened at the first write: a bad input writes nothing
+    std::ostringstream line;
+    if (!out_.started())
     {
         const SteadySolution& s = reference_.solution;
-        std::filesystem::create_directories(dir_);
-        out_.open(dir_ / "referenceError.dat");
-        out_ << "# distance from seepPotentialFoam's steady solution (" << s.nx << " x " << s.ny
+        line << "# distance from seepPotentialFoam's steady solution (" << s.nx << " x " << s.ny
              << " cells, exit point " << s.exitHeight << " m), in m\n"
              << "# Time surfaceRMS surfaceMax surfaceMean faceError headRMS\n";
     }
-    out_ << std::setprecision(6) << time << ' ' << r.surfaceRMS << ' ' << r.surfaceMax << ' ' << r.surfaceMean << ' '
-         << r.faceError << ' ' << r.headRMS << std::endl;
+    line << std::setprecision(6) << time << ' ' << r.surfaceRMS << ' ' << r.surfaceMax << ' ' << r.surfaceMean << ' '
+         << r.faceError << ' ' << r.headRMS << '\n';
+    out_.append(line.str());
 }
 
 } // namespace seep

@@ -15,7 +15,7 @@
 #include "FunctionObject.H"
 #include "SteadySolutionFile.H"
 
-#include <fstream>
+#include "TimeSeriesFile.H"
 
 namespace seep {
 
@@ -38,8 +38,7 @@ private:
     SteadySolutionFile reference_;
     std::vector<double> xs_; // columns, case coordinates
     double threshold_ = 0.5;
-    std::filesystem::path dir_;
-    std::ofstream out_;
+    TimeSeriesFile out_;
 };
 
 } // namespace seep

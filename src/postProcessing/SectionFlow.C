@@ -3,13 +3,14 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace seep {
 
 template<>
 SectionFlow<2>::SectionFlow(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
                             double interval, double startTime, const System<2>&)
-    : FunctionObject<2>(name, interval, startTime), dir_(dir)
+    : FunctionObject<2>(name, interval, startTime), out_(dir / "sectionFlow.dat")
 {
     d.checkKeywords({"type", "writeInterval", "writeControl", "sections"});
     xs_ = d.getScalarList("sections");
@@ -36,17 +37,17 @@ double SectionFlow<2>::discharge(const System<2>& sys, double x)
 template<>
 void SectionFlow<2>::write(double time, const System<2>& sys, const RateEvaluator<2>&)
 {
-    if (!out_.is_open()) // opened at the first write: a bad input writes nothing
+    std::ostringstream line;
+    if (!out_.started())
     {
-        std::filesystem::create_directories(dir_);
-        out_.open(dir_ / "sectionFlow.dat");
-        out_ << "# discharge per unit width [m2/s] through the vertical lines x = const\n# Time";
-        for (double x : xs_) out_ << " q(x=" << x << ')';
-        out_ << '\n';
+        line << "# discharge per unit width [m2/s] through the vertical lines x = const\n# Time";
+        for (double x : xs_) line << " q(x=" << x << ')';
+        line << '\n';
     }
-    out_ << std::setprecision(8) << time;
-    for (double x : xs_) out_ << ' ' << discharge(sys, x);
-    out_ << std::endl;
+    line << std::setprecision(8) << time;
+    for (double x : xs_) line << ' ' << discharge(sys, x);
+    line << '\n';
+    out_.append(line.str());
 }
 
 } // namespace seep

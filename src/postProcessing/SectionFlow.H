@@ -13,7 +13,7 @@
 
 #include "FunctionObject.H"
 
-#include <fstream>
+#include "TimeSeriesFile.H"
 
 namespace seep {
 
@@ -29,8 +29,7 @@ public:
 
 private:
     std::vector<double> xs_;
-    std::filesystem::path dir_;
-    std::ofstream out_;
+    TimeSeriesFile out_;
 };
 
 } // namespace seep

@@ -1,5 +1,5 @@
 // A run that diverges (the tank at ten times its stable Courant number) stops with exit code 2,
-// says so with the particle and the time, and leaves the last good state and the failing one in
+// says so with the particle, the time and the term that blew up, and leaves the last good state and the failing one in
 // divergence/ (time directories and .vtp frames) without touching the case's time directories.
 #include "CaseRun.H"
 
@@ -28,6 +28,10 @@ TEST(Divergence, StopsAndWritesTheLastGoodAndTheFailingState)
     const std::string log = c.log("seepSphFoam");
     EXPECT_NE(log.find("the solution diverged"), std::string::npos) << log;
     EXPECT_NE(log.find("Diverged at Time = "), std::string::npos) << log;
+    // the particle, its state and the term that blew up
+    EXPECT_NE(log.find("outside the band rho0 (1 +- 0.3) of weak compressibility"), std::string::npos) << log;
+    EXPECT_NE(log.find("the largest term of its acceleration is the pressure gradient (water)"), std::string::npos)
+        << log;
 
     std::vector<TimeDirectoryFiles> dirs;
     for (const auto& e : fs::directory_iterator(c.dir() / "divergence"))
@@ -37,15 +41,16 @@ TEST(Divergence, StopsAndWritesTheLastGoodAndTheFailingState)
     EXPECT_TRUE(fs::exists(c.dir() / "divergence/lastGood.vtp"));
     EXPECT_TRUE(fs::exists(c.dir() / "divergence/failing.vtp"));
 
-    // the last good state passed the divergence check: finite, positive density; the failing
-    // one did not
+    // the last good state passed the divergence check: finite, and every water density within
+    // 30 % of rho0 = 1000 (Divergence.H); the failing one did not
     const auto bad = [](const fs::path& dir) {
         const auto rho = readScalarField(dir / "rho");
         const auto U = readVectorField(dir / "U");
         const auto type = readLabelField(dir / "type");
         long n = 0;
         for (std::size_t i = 0; i < rho.size(); ++i)
-            if (type[i] == 0) n += !(std::isfinite(rho[i]) && rho[i] > 0 && std::isfinite(U[i][0]) && std::isfinite(U[i][1]));
+            if (type[i] == 0)
+                n += !(std::abs(rho[i] / 1000.0 - 1.0) <= 0.3 && std::isfinite(U[i][0]) && std::isfinite(U[i][1]));
         return n;
     };
     EXPECT_EQ(bad(dirs[0].path), 0);

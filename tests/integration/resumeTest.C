@@ -2,13 +2,15 @@
 // is resumed with `startFrom latestTime` ends in the same state, bit for bit, as the run that
 // never stopped: the time directory holds everything the next step depends on (the exact time,
 // the Verlet scheme's step before as old-time fields U_0, rho_0, drhodtDiffusion_0, the
-// buffers' particles and counters), and a kill never leaves half a time directory. The case is
-// the Darcy dam tutorial at dp = 0.5 m (inlet and outlet buffers, soil) from dry, 12 s; the
-// signals fall at instants scaled by the uninterrupted run's own time, so on any machine they
-// land inside the run.
+// buffers' particles and counters), and a kill never leaves half a time directory (nor half a
+// line of a postProcessing time series). The case is the Darcy dam tutorial at dp = 0.5 m
+// (inlet and outlet buffers, soil) from dry, 12 s; the signals fall at instants scaled by the
+// uninterrupted run's own time, so on any machine they land inside the run.
 #include "CaseRun.H"
 
+#include <cctype>
 #include <chrono>
+#include <iterator>
 #include <random>
 #include <thread>
 
@@ -69,6 +71,34 @@ int runStopped(const CaseRun& c, const char* signal, double delay)
                             (c.dir() / "log.stopped").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Empty when every time-series file under postProcessing/ (probes, flowRate, ...) holds whole
+// lines only: it ends with a newline, and every data line has as many fields as the first.
+std::string partLine(const fs::path& caseDir)
+{
+    if (!fs::exists(caseDir / "postProcessing")) return "";
+    for (const auto& e : fs::recursive_directory_iterator(caseDir / "postProcessing"))
+    {
+        // the series lie in postProcessing/<name>/<startTime>/ (freeSurface's .xy are whole files)
+        const std::string parent = e.path().parent_path().filename().string();
+        if (!e.is_regular_file() || e.path().extension() == ".xy" || parent.empty() ||
+            !std::isdigit(static_cast<unsigned char>(parent[0])))
+            continue;
+        const std::string text = CaseRun::readText(e.path());
+        if (!text.empty() && text.back() != '\n') return e.path().string() + " ends inside a line";
+        std::istringstream lines(text);
+        std::size_t fields = 0;
+        for (std::string line; std::getline(lines, line);)
+        {
+            if (line.empty() || line[0] == '#') continue;
+            std::istringstream words(line);
+            const auto n = std::size_t(std::distance(std::istream_iterator<std::string>(words), {}));
+            if (fields == 0) fields = n;
+            if (n != fields) return e.path().string() + ": a line of " + std::to_string(n) + " fields: " + line;
+        }
+    }
+    return "";
 }
 
 class Resume : public ::testing::TestWithParam<std::string>
@@ -140,6 +170,7 @@ TEST_P(Resume, AfterSigkillAtARandomInstant)
             for (const char* f : {"U", "p", "rho", "mass", "type", "id", "zone", "soilZones"})
                 EXPECT_TRUE(fs::exists(t.path() / f)) << t.path() / f;
         }
+        EXPECT_EQ(partLine(b.dir()), ""); // nor half a line of a time series
     }
     ASSERT_TRUE(b.runs({"seepSphFoam"}));
     EXPECT_EQ(difference(a.dir() / "12", b.dir() / "12"), "");

@@ -3,6 +3,8 @@
 #include "DragLaw.H"
 #include "EquationOfState.H"
 #include "Kernel.H"
+#include "FluidForces.H"
+#include "OpenBoundaryState.H"
 #include "SoilCoupling.H"
 
 #include <gtest/gtest.h>
@@ -138,4 +140,94 @@ TEST(SoilCoupling, DragAccelerationIsTheCorrectedEquation15)
     // 5e-7 relative; a wrong coefficient or sign would be off by far more)
     EXPECT_FLOAT_EQ(sys.fluid.dvdt[0][0], float(-S * (3.0 + 700.0 * v) * v));
     EXPECT_EQ(sys.fluid.dvdt[0][1], 0.0);
+}
+
+// Water beyond the automatic domain box escaped (through a wall, or flung out): a divergence that
+// names the particle. Beyond a box the case gave (`domain`), it is removed and counted lost.
+TEST(Divergence, WaterLeavingTheDomain)
+{
+    const auto escaping = [](bool given) {
+        System<2> sys;
+        sys.fluid.add(Vec<2>(0.0, 0.0), Vec<2>::Zero(), 1000.0, 0.0, 10.0, Kind::fluid, 7);
+        sys.fluid.add(Vec<2>(3.5, 0.0), Vec<2>(40.0, 0.0), 1000.0, 0.0, 10.0, Kind::fluid, 8);
+        sys.fluid.use({false, false});
+        sys.domainMin = Vec<2>(-3, -2);
+        sys.domainMax = Vec<2>(3, 2);
+        sys.removeOutsideDomain = given;
+        sys.setUpCellLists(0.3);
+        return sys;
+    };
+    System<2> automatic = escaping(false);
+    try
+    {
+        exchangeWithBuffers(automatic);
+        ADD_FAILURE() << "expected a DivergenceError";
+    }
+    catch (const DivergenceError& e)
+    {
+        EXPECT_EQ(e.index(), 1);
+        EXPECT_EQ(std::string(e.what()).rfind("particle 8 at (3.5   0) has velocity (40  0)", 0), 0u) << e.what();
+        EXPECT_NE(std::string(e.what()).find("it left the domain box (-3 -2) to (3 2)"), std::string::npos) << e.what();
+    }
+    System<2> given = escaping(true);
+    exchangeWithBuffers(given);
+    EXPECT_EQ(given.fluid.size(), 1u);
+    EXPECT_EQ(given.counters.lost, 1);
+}
+
+// explain() sums each term of the fused pass alone: its parts add up to the pass's rates (in
+// single precision, as the pass stores them), at the walls and in the bulk, with every term on.
+TEST(Divergence, TermsAddUpToTheFusedRates)
+{
+    System<2> sys;
+    sys.dp = 0.1;
+    sys.h = 0.13;
+    sys.g = Vec<2>(0.0, -9.81);
+    sys.constants.eos.c0 = 20.0;
+    long id = 0;
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i)
+        {
+            const double x = (i + 0.5) * 0.1, y = (j + 0.5) * 0.1;
+            // a compressed, sheared column: every term is non-zero
+            const double rho = 1000.0 * (1.0 + 0.002 * (8 - j) + 0.001 * std::sin(7.0 * x));
+            sys.fluid.add(Vec<2>(x, y), Vec<2>(0.3 * y, -0.1 * x), rho, sys.constants.eos.pressure(rho), 10.0,
+                          Kind::fluid, id++);
+        }
+    for (int j = -3; j < 0; ++j)
+        for (int i = -3; i < 11; ++i)
+        {
+            sys.wall.x.emplace_back((i + 0.5) * 0.1, (j + 0.5) * 0.1);
+            sys.wall.v.push_back(Vec<2>::Zero());
+            sys.wall.vNoSlip.push_back(Vec<2>(-0.05, 0.0));
+            sys.wall.rho.push_back(1010.0);
+            sys.wall.p.push_back(sys.constants.eos.pressure(1010.0));
+            sys.wall.mass.push_back(10.0);
+            sys.wall.id.push_back(id++);
+        }
+    sys.fluid.use({false, false});
+    sys.domainMin = Vec<2>(-1, -1);
+    sys.domainMax = Vec<2>(2, 2);
+    const WendlandC6<2> kernel(sys.h);
+    const double eta2 = 0.01 * sys.h * sys.h;
+    const FluidForces<2, WendlandC6<2>, Fourtakas, LaminarViscosity, ArtificialViscosity> forces{
+        kernel, Fourtakas{0.1 * sys.h * 20.0, 1000.0 / 400.0}, LaminarViscosity{1e-3, eta2},
+        ArtificialViscosity{0.02 * 20.0 * sys.h, eta2}};
+    sys.setUpCellLists(kernel.support());
+    sys.fluidCells.build(sys.fluid.x);
+    forces(sys);
+    for (std::size_t a : {std::size_t(0), std::size_t(3), std::size_t(27), std::size_t(63)})
+    {
+        SCOPED_TRACE("particle " + std::to_string(a));
+        const TermRates<2> t = forces.explain(sys, int(a));
+        const Vec<2> dvdt = t.pressure + t.wallPressure + t.laminar + t.artificial + t.gravity;
+        const Vec<2> fused = sys.fluid.dvdt[a].cast<double>();
+        EXPECT_NEAR(dvdt[0], fused[0], 1e-6 * fused.norm());
+        EXPECT_NEAR(dvdt[1], fused[1], 1e-6 * fused.norm());
+        EXPECT_NE(t.laminar.norm(), 0.0);
+        EXPECT_NE(t.diffusion, 0.0);
+        const double drhodt = t.continuity + t.diffusion + t.wallContinuity;
+        EXPECT_NEAR(drhodt, sys.fluid.drhodt[a], 1e-6 * std::abs(drhodt) + 1e-9);
+        if (a < 8) EXPECT_NE(t.wallPressure.norm(), 0.0); // the bottom row sees the wall
+    }
 }

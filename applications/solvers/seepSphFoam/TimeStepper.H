@@ -40,7 +40,7 @@ public:
         if (c.step % sortInterval == 0) sortByCell(sys);
         setBoundaryLevels(sys, c.time);
         c.rates->evaluate(sys);
-        Step s{selectTimeStep(sys, c.controls.timeStep, laminar_, !exactDrag_), false};
+        Step s{chooseTimeStep(c), false};
         const double nextWrite = c.nextWriteTime();
         if (c.time + s.choice.dt >= nextWrite - tiny)
         {
@@ -58,17 +58,31 @@ public:
         }
         else
             verlet_.step(sys, s.choice.dt, exactDrag_);
-        restoreDropletDensity(sys);
-        exchangeWithBuffers(sys);
-
+        // the step is taken: a divergence the exchange finds (water out of the domain) is at its end
         c.time = s.writeNow ? nextWrite : c.time + s.choice.dt;
         c.lastDeltaT = s.choice.dt;
         ++c.step;
+        restoreDropletDensity(sys);
+        exchangeWithBuffers(sys);
         return s;
     }
 
 private:
     bool laminar_, exactDrag_, symplectic_;
+
+    // The time step at the state just evaluated; a divergence found there is told with its terms.
+    TimeStepChoice chooseTimeStep(const SolverCase& c) const
+    {
+        try
+        {
+            return selectTimeStep(c.sys, c.controls.timeStep, laminar_, !exactDrag_);
+        }
+        catch (const DivergenceError& e)
+        {
+            throw DivergenceError(std::string(e.what()) + ";\n    " + c.rates->explain(c.sys, std::size_t(e.index())),
+                                  e.index());
+        }
+    }
     VerletIntegrator<2> verlet_;
 };
 
