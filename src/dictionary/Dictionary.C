@@ -318,7 +318,7 @@ public:
     // stack overflow or a runaway expansion: `a0 (1 2); a1 ($a0 $a0); a2 ($a1 $a1); ...` doubles at
     // each line. Real cases nest a few levels and copy a few hundred tokens.
     static constexpr std::size_t maxNesting = 64;
-    static constexpr std::size_t maxCopiedTokens = 1000000; // about 100 MB of tokens
+    static constexpr std::size_t maxCopiedTokens = 200000; // about 30 MB of tokens, a second to copy
 
     DictionaryParser(std::vector<Token> tokens, std::string file, Context& context)
         : tokens_(std::move(tokens)), file_(std::move(file)), context_(context)

@@ -29,6 +29,7 @@ TEST(Divergence, StopsAndWritesTheLastGoodAndTheFailingState)
     EXPECT_NE(log.find("the solution diverged"), std::string::npos) << log;
     EXPECT_NE(log.find("Diverged at Time = "), std::string::npos) << log;
     // the particle, its state and the term that blew up
+    EXPECT_NE(log.find("the solution diverged:\n    at Time = "), std::string::npos) << log;
     EXPECT_NE(log.find("outside the band rho0 (1 +- 0.3) of weak compressibility"), std::string::npos) << log;
     EXPECT_NE(log.find("the largest term of its acceleration is the pressure gradient (water)"), std::string::npos)
         << log;

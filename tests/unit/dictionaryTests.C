@@ -950,14 +950,14 @@ TEST(Dictionary, MacrosThatExpandWithoutBoundAreAnError)
         doubling += "a" + std::to_string(i) + " (" + m + m + m + m + ");\n";
     }
     EXPECT_EQ(what(parseError(doubling)),
-              "system/controlDict:9: macro '$a7': macros in this file expand to more than 1000000 tokens "
+              "system/controlDict:8: macro '$a6': macros in this file expand to more than 200000 tokens "
               "(a macro that copies itself, doubled at each level?)");
     std::string dicts = "d0 { x 1; y (1 2 3); }\n";
     for (int i = 1; i < 30; ++i) {
         const std::string m = " $d" + std::to_string(i - 1) + ";";
         dicts += "d" + std::to_string(i) + " { a" + m + " b" + m + " c" + m + " }\n";
     }
-    EXPECT_NE(what(parseError(dicts)).find("expand to more than 1000000 tokens"), std::string::npos);
+    EXPECT_NE(what(parseError(dicts)).find("expand to more than 200000 tokens"), std::string::npos);
 }
 
 TEST(Dictionary, IncludeOfADeviceIsAnError)

@@ -123,13 +123,15 @@ int run(const Arguments& args)
         {
             step = stepper.advance(c);
         }
-        catch (const DivergenceError&)
+        catch (const DivergenceError& e)
         {
             const auto dir = c.writeDivergence();
+            std::ostringstream at;
+            at << "at Time = " << std::setprecision(9) << c.time << ", ";
             std::cout << "Diverged at Time = " << c.time << ": the state at the start of the last step (Time = "
                       << c.time - c.lastDeltaT << ") and the failing one are in " << dir.string()
                       << " (time directories, lastGood.vtp, failing.vtp)\n\n";
-            throw;
+            throw DivergenceError(at.str() + e.what(), e.index());
         }
         if (c.step == c.startStep() + 1) warnIfAbsurdlyLong(c, step, stepper.evaluationsPerStep());
         c.executeFunctions();
