@@ -13,9 +13,11 @@ namespace {
 
 bool isWater(const std::string& type) { return type == "fluid" || type == "inlet" || type == "outlet"; }
 
+// Water in soil is the mixture; a wall in soil (a cut-off wall, a sheet pile) is where the water
+// cannot be, whatever soil particles lie under it.
 bool mayOverlap(const BlockRows& a, const BlockRows& b)
 {
-    return (isWater(a.type) && b.type == "soil") || (a.type == "soil" && isWater(b.type));
+    return a.type == "soil" ? b.type != "soil" : b.type == "soil";
 }
 
 struct Overlap
@@ -80,7 +82,7 @@ void checkBlockOverlaps(const ParticleTable& table, const std::vector<BlockRows>
       << b.type << ") overlap: " << o.particles << " particle"
       << (o.particles > 1 ? "s" : "") << " of '" << b.name << "' lie closer than 0.75 dp to those of '" << a.name
       << "', one at (" << o.x << ' ' << o.y
-      << "). Only water may share space with soil (its pores); move or shrink one of the boxes";
+      << "). Only soil may share its space (with water, its pores, or a wall); move or shrink one of the boxes";
     if (overlaps.size() > 1) m << " (" << overlaps.size() - 1 << " more overlapping pair(s) after this one)";
     throw InputError(b.where.file, b.where.line, m.str());
 }

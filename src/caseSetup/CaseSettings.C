@@ -1,6 +1,9 @@
 #include "CaseSettings.H"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <vector>
 
 namespace seep {
 
@@ -38,12 +41,22 @@ PhysicalConstants readTransportProperties(const Dictionary& d)
 Eigen::Vector3d readGravity(const Dictionary& d)
 {
     d.checkKeywords({"dimensions", "value"});
-    if (d.found("dimensions")) // OpenFOAM's [kg m s K mol A cd]: an acceleration
+    if (d.found("dimensions")) // OpenFOAM's [kg m s K mol (A cd)]: an acceleration
     {
-        std::string set;
-        for (const Token& t : d.entry("dimensions").tokens) set += (set.empty() ? "" : " ") + t.text;
-        if (set != "[ 0 1 -2 0 0 0 0 ]" && set != "[0 1 -2 0 0 0 0]")
-            d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; found '" + set + "'");
+        std::vector<double> exponents;
+        bool numbers = true;
+        const auto& tokens = d.entry("dimensions").tokens;
+        for (std::size_t i = 0; i < tokens.size(); ++i)
+        {
+            const bool bracket = (i == 0 && tokens[i].text == "[") || (i + 1 == tokens.size() && tokens[i].text == "]");
+            if (bracket) continue;
+            if (tokens[i].type != Token::Type::number) numbers = false;
+            else exponents.push_back(std::strtod(tokens[i].text.c_str(), nullptr)); // 1e400: inf, no throw
+        }
+        const std::vector<double> acceleration{0, 1, -2, 0, 0, 0, 0};
+        const bool ok = numbers && (exponents.size() == 5 || exponents.size() == 7) &&
+                        std::equal(exponents.begin(), exponents.end(), acceleration.begin());
+        if (!ok) d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; " + d.foundText("dimensions"));
     }
     const auto v = d.getNumbers("value", 3);
     return Eigen::Vector3d(v[0], v[1], v[2]);

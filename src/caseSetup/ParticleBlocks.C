@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace seep {
 
@@ -27,7 +28,14 @@ std::vector<std::vector<double>> readCorners(const Dictionary& b, const std::str
         if (tokens[i].text != "(" || i + 3 >= tokens.size() || tokens[i + 3].text != ")" ||
             tokens[i + 1].type != Token::Type::number || tokens[i + 2].type != Token::Type::number)
             b.fail(key, usage);
-        corners.push_back({std::stod(tokens[i + 1].text), std::stod(tokens[i + 2].text)});
+        try
+        {
+            corners.push_back({std::stod(tokens[i + 1].text), std::stod(tokens[i + 2].text)});
+        }
+        catch (const std::out_of_range&) // 1e400
+        {
+            b.fail(key, "a corner of " + key + " is out of range for a double; " + b.foundText(key));
+        }
         i += 4;
     }
     if (corners.size() != 2) b.fail(key, usage);
@@ -192,15 +200,17 @@ void checkFluidLevel(const Dictionary& b, const Box2& box, double level, double 
     }
 }
 
-// An inlet or outlet level above the top of every soil block overtops the dam; one below all of
-// them does not reach it. Both legal, neither a seepage case. (A buffer whose top lies below its
-// level is a closed conduit: its level is a head, not a free surface.)
+// An inlet or outlet level above the top of the dam (every soil block and every filled wall block,
+// as a weir on its foundation) overtops it; one below every soil block does not reach it. Both
+// legal, neither a seepage case. (A buffer whose top lies below its level is a closed conduit: its
+// level is a head, not a free surface.)
 void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box2>& soil,
-                    const std::vector<const Dictionary*>& dicts)
+                    const std::vector<Box2>& solidWalls, const std::vector<const Dictionary*>& dicts)
 {
     if (soil.empty()) return;
     double crest = soil.front().upper[1], base = soil.front().lower[1];
     for (const Box2& s : soil) crest = std::max(crest, s.upper[1]), base = std::min(base, s.lower[1]);
+    for (const Box2& w : solidWalls) crest = std::max(crest, w.upper[1]);
     for (std::size_t k = 0; k < open.size(); ++k)
     {
         const OpenBoundary& o = open[k];
@@ -211,7 +221,7 @@ void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box
         std::ostringstream m;
         if (highest > crest + 0.5 * o.dp)
             m << o.name << "'s level " << highest << " lies above the dam crest (y = " << crest
-              << ", the top of the soil blocks): water will flow over the dam";
+              << ", the top of the soil and filled wall blocks): water will flow over the dam";
         else if (lowest < base)
             m << o.name << "'s level " << lowest << " lies below the base of the soil blocks (y = " << base
               << "): its water does not reach them";
@@ -263,7 +273,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
     long id = 0;
     const int support = supportLayers(settings);
     std::vector<BlockRows> rows;
-    std::vector<Box2> soilBoxes;
+    std::vector<Box2> soilBoxes, solidWalls;
     std::vector<OpenBoundary> open;
     const auto blockList = d.getDictList("blocks");
     std::vector<const Dictionary*> openDicts;
@@ -339,6 +349,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
                 requireMultiple(b, "box", box.upper[1] - box.lower[1], dp);
                 warnIfUnresolved(b, name, "the wall (unless another wall block backs it)",
                                  std::min(box.upper[0] - box.lower[0], box.upper[1] - box.lower[1]), dp, support);
+                solidWalls.push_back(box);
                 addWall(box);
                 continue;
             }
@@ -388,7 +399,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
     if (!rows.empty()) rows.back().end = t.size();
     readParticleBlocks(d, settings); // the domain and the keywords, once every block has been read
     checkBlockOverlaps(t, rows, dp);
-    warnAboutCrest(open, soilBoxes, openDicts);
+    warnAboutCrest(open, soilBoxes, solidWalls, openDicts);
     return t;
 }
 

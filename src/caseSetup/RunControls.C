@@ -9,8 +9,8 @@ RunControls readRunControls(const Dictionary& d)
                      "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable",
                      "adjustTimeStep", "maxCo", "maxForceCo", "maxViscousCo", "maxDragCo",
                      "maxDeltaT", "logInterval", "writeVTK", "functions", "steadyState"});
-    // OpenFOAM's scripts read it (getApplication); the one solver of a controlDict is seepSphFoam
-    d.getWordOrDefault("application", {"seepSphFoam"}, "seepSphFoam");
+    // OpenFOAM's scripts read it (getApplication): one of the suite's applications
+    d.getWordOrDefault("application", {"seepSphFoam", "seepPotentialFoam", "blockParticles"}, "seepSphFoam");
     RunControls c;
     const std::string from = d.getWordOrDefault("startFrom", {"startTime", "latestTime"}, "startTime");
     c.startFrom = from == "latestTime" ? StartFrom::latestTime : StartFrom::startTime;

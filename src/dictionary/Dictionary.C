@@ -134,15 +134,17 @@ std::string shown(const std::vector<Token>& tokens, std::size_t begin = 0, std::
     return text;
 }
 
-// " (from $xInlet, line 21; $H1, line 17)" for a value with parts copied from macros: where each
-// macro's text was written
-std::string macroOrigin(const std::vector<Token>& tokens)
+// " (from $xInlet, line 21; $H1, line 17)" for a value with parts copied from macros (each named
+// as used in the value): where the copied text was written, with its file when that is not
+// `file` (an #include)
+std::string macroOrigin(const std::vector<Token>& tokens, const std::string& file)
 {
     std::string origin;
     std::set<std::string> named;
     for (const Token& t : tokens)
         if (!t.macro.empty() && named.insert(t.macro).second)
-            origin += (origin.empty() ? " (from " : "; ") + t.macro + ", line " + std::to_string(t.where.line);
+            origin += (origin.empty() ? " (from " : "; ") + t.macro + ", " +
+                      (t.where.file == file ? "line " : t.where.file + ":") + std::to_string(t.where.line);
     return origin.empty() ? "" : origin + ")";
 }
 
@@ -151,7 +153,7 @@ std::string foundValue(const Entry& entry)
 {
     if (entry.isDict()) return "found a dictionary";
     if (entry.tokens.empty()) return "found nothing";
-    return "found '" + shown(entry.tokens) + "'" + macroOrigin(entry.tokens);
+    return "found '" + shown(entry.tokens) + "'" + macroOrigin(entry.tokens, entry.where.file);
 }
 
 std::string joined(const std::set<std::string>& words)
@@ -171,8 +173,12 @@ std::string readText(const fs::path& path, const std::string& errorFile, int err
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(errorFile, errorLine, subject + ": it does not exist");
     if (fs::is_directory(path, ec)) throw InputError(errorFile, errorLine, subject + ": it is a directory");
-    // A device or a pipe (/dev/zero, a FIFO) would be read without end.
-    if (!fs::is_regular_file(path, ec)) throw InputError(errorFile, errorLine, subject + ": it is not a regular file");
+    // A device or a pipe (/dev/zero, a FIFO) would be read without end, and so may the kernel's
+    // files that call themselves regular (/proc/kmsg).
+    const std::string canonical = fs::weakly_canonical(path, ec).string();
+    const bool kernel = canonical.rfind("/proc/", 0) == 0 || canonical.rfind("/sys/", 0) == 0;
+    if (!fs::is_regular_file(path, ec) || kernel)
+        throw InputError(errorFile, errorLine, subject + ": it is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(errorFile, errorLine, subject + ": it cannot be opened (permissions?)");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -719,11 +725,11 @@ const Entry& Dictionary::entry(const std::string& keyword) const
 {
     if (const Entry* entry = lookup(keyword)) return *entry;
     std::string hint;
-    for (const Entry& e : entries_) // a misspelling of it: a third of its letters wrong, or one
-        if (e.keyword != keyword && editDistance(e.keyword, keyword) <= std::max<std::size_t>(1, keyword.size() / 3))
-        {
+    std::size_t best = std::max<std::size_t>(1, keyword.size() / 3) + 1; // a third of its letters wrong, or one
+    for (const Entry& e : entries_) // the nearest misspelling of it
+        if (const std::size_t distance = editDistance(e.keyword, keyword); distance < best) {
+            best = distance;
             hint = " (is '" + e.keyword + "' on line " + std::to_string(e.where.line) + " meant to be '" + keyword + "'?)";
-            break;
         }
     throw InputError(where_.file, where_.line, "missing keyword '" + keyword + "' in dictionary '" + name_ + "'" + hint);
 }
@@ -914,7 +920,7 @@ T Dictionary::get(const std::string& keyword) const
     bool outOfRange = false;
     if (std::optional<T> value = Value<T>::from(token, outOfRange)) return *value;
     fail(keyword, std::string(outOfRange ? "out of range for " : "expected ") + Value<T>::expected +
-                      ", found '" + shown(token) + "'" + macroOrigin({token}));
+                      ", found '" + shown(token) + "'" + macroOrigin({token}, entry(keyword).where.file));
 }
 
 template<class T>

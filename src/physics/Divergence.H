@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -61,8 +62,11 @@ std::string explainDivergence(const System<D>& sys, const Forces& forces, std::s
     if (f.use().soil) dv.push_back({dragRate(f, i) * f.v[i].norm(), "soil drag"});
     std::vector<std::pair<double, std::string>> drho{{std::abs(t.continuity), "continuity (water)"},
                                                      {std::abs(t.wallContinuity), "continuity (walls)"},
-                                                     {std::abs(t.diffusion), "density diffusion"}};
-    const auto byMagnitude = [](const auto& a, const auto& b) { return a.first > b.first; };
+                                                     {std::abs(t.diffusion), "density diffusion"},
+                                                     {std::abs(t.wallLimit), "wall limiter"}};
+    // largest first, a term that is not finite before all (NaN would break the ordering)
+    const auto key = [](double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); };
+    const auto byMagnitude = [&](const auto& a, const auto& b) { return key(a.first) > key(b.first); };
     std::sort(dv.begin(), dv.end(), byMagnitude);
     std::sort(drho.begin(), drho.end(), byMagnitude);
     std::ostringstream m;

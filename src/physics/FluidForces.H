@@ -21,6 +21,7 @@ template<int D>
 struct TermRates
 {
     double continuity = 0.0, diffusion = 0.0, wallContinuity = 0.0; // parts of d rho/dt
+    double wallLimit = 0.0; // what wallLimited took away (water leaving a wall below rho0)
     Vec<D> pressure = Vec<D>::Zero(), wallPressure = Vec<D>::Zero(); // parts of dv/dt
     Vec<D> laminar = Vec<D>::Zero(), artificial = Vec<D>::Zero(), gravity = Vec<D>::Zero();
 };
@@ -162,6 +163,8 @@ struct FluidForces
                 T.artificial += part(artificial, P).dvdt;
             },
             [] {});
+        const double fluid = T.continuity + T.diffusion, all = fluid + T.wallContinuity;
+        T.wallLimit = wallLimited(all, fluid, sys.fluid.rho[a], sys.constants.eos.rho0) - all;
         T.gravity = sys.g;
         return T;
     }

@@ -14,8 +14,9 @@ namespace seep {
 
 namespace {
 
-// The box around every particle at the start (water, buffers, walls, soil): where a sample can
-// ever find water, but for water rising above it in a case without a lid.
+// The box around every particle at the start (water, buffers, walls, soil), widened by the kernel
+// support (a sample sees the particles within it): where a sample can ever find water, but for
+// water rising above it in a case without a lid.
 struct CaseExtent
 {
     double x0 = std::numeric_limits<double>::max(), x1 = -std::numeric_limits<double>::max();
@@ -34,12 +35,13 @@ struct CaseExtent
     }
 };
 
-CaseExtent extentOf(const System<2>& sys)
+CaseExtent extentOf(const System<2>& sys, double support)
 {
     CaseExtent e;
     for (const auto& x : sys.fluid.x) e.add(x);
     for (const auto& x : sys.wall.x) e.add(x);
     for (const auto& x : sys.soil.x) e.add(x);
+    e.x0 -= support, e.x1 += support, e.y0 -= support, e.y1 += support;
     return e;
 }
 
@@ -88,8 +90,9 @@ void checkSamplesInside(const std::string& type, const Dictionary& d, const Case
     {
         const auto r = d.getNumbers("xRange", 2);
         const double a = std::max(r[0], e.x0), b = std::min(r[1], e.x1);
-        if (!(a < b)) checkInside(d, "xRange", "xRange (" + std::to_string(r[0]) + " " + std::to_string(r[1]) + ")",
-                                  r[0] < e.x0 ? r[0] : r[1], 0.0, false, e);
+        std::ostringstream what;
+        what << "xRange (" << r[0] << ' ' << r[1] << ")";
+        if (!(a < b)) checkInside(d, "xRange", what.str(), r[0] < e.x0 ? r[0] : r[1], 0.0, false, e);
     }
 }
 
@@ -101,7 +104,7 @@ makeFunctionObjects(const Dictionary& functions, const std::filesystem::path& ca
 {
     std::vector<std::unique_ptr<FunctionObject<2>>> out;
     const std::string start = timeName(startTime, timePrecision);
-    const CaseExtent extent = extentOf(sys);
+    const CaseExtent extent = extentOf(sys, 2.0 * sys.h);
     for (const Entry& e : functions.entries())
     {
         if (!e.isDict()) functions.fail(e.keyword, "each function object is a sub-dictionary: " + e.keyword + " { type ...; }");

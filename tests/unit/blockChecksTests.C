@@ -53,8 +53,8 @@ TEST(BlockChecks, OverlappingWaterBlocksAreAnError)
                                "    right { type fluid; box (-2 0) (2 4); }\n" + base;
     EXPECT_EQ(errorOf([&] { generate(blocks); }),
               "system/blockParticlesDict:5: blocks 'left' (fluid, line 4) and 'right' (fluid) overlap: 32 particles "
-              "of 'right' lie closer than 0.75 dp to those of 'left', one at (-1.75 0.25). Only water may share space "
-              "with soil (its pores); move or shrink one of the boxes");
+              "of 'right' lie closer than 0.75 dp to those of 'left', one at (-1.75 0.25). Only soil may share its "
+              "space (with water, its pores, or a wall); move or shrink one of the boxes");
 }
 
 TEST(BlockChecks, ShiftedLatticesOverlapToo)
@@ -69,20 +69,21 @@ TEST(BlockChecks, ShiftedLatticesOverlapToo)
     // an overlap of a quarter spacing leaves them 0.75 dp apart: the least that is not reported
     EXPECT_NO_THROW(generate("    left  { type fluid; box (-4 0) (0 4); }\n"
                              "    right { type fluid; box (-0.125 0) (1.875 4); }\n" + base));
-    // a soil block inside a wall
-    EXPECT_NE(errorOf([&] { generate("    dam { type soil; box (0 -1) (5 5); zone dam; }\n" + base); })
-                  .find("blocks 'dam' (soil, line 4) and 'base' (wall) overlap"),
+    // water inside a wall
+    EXPECT_NE(errorOf([&] { generate("    water { type fluid; box (0 -1) (5 5); }\n" + base); })
+                  .find("blocks 'water' (fluid, line 4) and 'base' (wall) overlap"),
               std::string::npos);
 }
 
-TEST(BlockChecks, TouchingBlocksAndWaterInSoilAreNot)
+TEST(BlockChecks, TouchingBlocksAndWaterOrWallsInSoilAreNot)
 {
     const std::string blocks = "    reservoir { type fluid; box (-4 0) (0 4); }\n"
                                "    damWater  { type fluid; box (0 0) (5 4); }\n" // in the dam's pores
-                               "    dam       { type soil; box (0 0) (5 10); zone dam; }\n" + base;
+                               "    dam       { type soil; box (0 0) (5 10); zone dam; }\n"
+                               "    core      { type wall; box (2 5) (3.5 8); }\n" + base; // a wall in the soil, above the water
     ParticleTable t;
     EXPECT_NO_THROW(t = generate(blocks));
-    EXPECT_EQ(t.size(), std::size_t(8 * 8 + 10 * 8 + 10 * 20 + 32 * 4));
+    EXPECT_EQ(t.size(), std::size_t(8 * 8 + 10 * 8 + 10 * 20 + 3 * 6 + 32 * 4));
 }
 
 TEST(BlockChecks, WallsThinnerThanTheKernelSupportAreAnError)
@@ -128,7 +129,7 @@ TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
     const std::string dam = "    dam { type soil; box (0 0) (5 10); zone dam; }\n" + base;
     std::string warnings = warningsOf(dam + "    up { type inlet; plane -7; level 11; layers 4; }\n");
     EXPECT_NE(warnings.find("Warning: system/blockParticlesDict:6: keyword 'level': up's level 11 lies above the dam "
-                            "crest (y = 10, the top of the soil blocks): water will flow over the dam"),
+                            "crest (y = 10, the top of the soil and filled wall blocks): water will flow over the dam"),
               std::string::npos)
         << warnings;
     // a level table that rises above it
@@ -137,6 +138,11 @@ TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
         << warnings;
     // a closed conduit: its level is a head
     EXPECT_EQ(warningsOf(dam + "    up { type inlet; plane -7; level 11; top 10; layers 4; }\n"), "");
+    // a weir (a filled wall) on a soil foundation: its top is the crest
+    EXPECT_EQ(warningsOf("    foundation { type soil; box (0 0) (5 3); zone dam; }\n"
+                         "    weir { type wall; box (1 3) (2.5 10); }\n" + base +
+                         "    up { type inlet; plane -7; level 8; layers 4; }\n"),
+              "");
     // below the soil's base (a dam on a raised foundation)
     warnings = warningsOf("    dam { type soil; box (0 3) (5 10); zone dam; }\n" + base +
                           "    up { type inlet; plane -7; level 2; layers 4; }\n");
@@ -144,4 +150,13 @@ TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
                             "them"),
               std::string::npos)
         << warnings;
+}
+
+TEST(BlockChecks, ACornerOutOfRangeIsAnInputError)
+{
+    // std::stod threw std::out_of_range, which reached the user without file, line or keyword
+    EXPECT_NE(errorOf([&] { generate("    water { type fluid; box (0 0) (2 1e400); }\n" + base); })
+                  .find("system/blockParticlesDict:4: keyword 'box': a corner of box is out of range for a double; "
+                        "found '(0 0) (2 1e400)'"),
+              std::string::npos);
 }

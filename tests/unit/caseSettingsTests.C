@@ -81,3 +81,17 @@ TEST(Schemes, VerletChoices)
               std::string::npos);
     EXPECT_NE(errorOf([] { schemes("timeIntegration verlet;\n"); }).find("Verlet"), std::string::npos);
 }
+
+// g's dimensions: OpenFOAM's seven exponents or its older five, as numbers; anything else names them.
+TEST(CaseSettings, GravityDimensions)
+{
+    const auto g = [](const std::string& dims) {
+        return readGravity(Dictionary::parse("dimensions " + dims + ";\nvalue (0 -9.81 0);\n", "constant/g"));
+    };
+    EXPECT_DOUBLE_EQ(g("[0 1 -2 0 0 0 0]")[1], -9.81);
+    EXPECT_DOUBLE_EQ(g("[0 1 -2.0 0 0]")[1], -9.81);
+    EXPECT_EQ(errorOf([&] { g("[0 1 -1 0 0 0 0]"); }),
+              "constant/g:1: keyword 'dimensions': g is an acceleration: dimensions [0 1 -2 0 0 0 0]; found "
+              "'[ 0 1 -1 0 0 0 0 ]'");
+    EXPECT_NE(errorOf([&] { g("[0 1 -2 0 0 0 1e400]"); }).find("g is an acceleration"), std::string::npos);
+}

@@ -965,3 +965,18 @@ TEST(Dictionary, IncludeOfADeviceIsAnError)
     EXPECT_EQ(what(parseError("#include \"/dev/zero\"\n")),
               "system/controlDict:1: cannot read included file '/dev/zero': it is not a regular file");
 }
+
+// A value that came from a macro says where the macro's text was written (reviewed 2026-12-14:
+// the file was missing for an included macro, and a macro of a macro named the inner one).
+TEST(Dictionary, AValueFromAMacroSaysWhereItWasWritten)
+{
+    const fs::path dir = fs::temp_directory_path() / "seepSphMacroOrigin";
+    fs::create_directories(dir / "system");
+    std::ofstream(dir / "system/params") << "depth notANumber;\n";
+    std::ofstream(dir / "system/caseDict") << "#include \"params\"\nd2 $depth;\nlevel $d2;\n";
+    const Dictionary d = Dictionary::readFile(dir / "system/caseDict");
+    const std::string message = what(errorOf([&] { d.get<double>("level"); }));
+    EXPECT_EQ(message, (dir / "system/caseDict").string() + ":3: keyword 'level': expected a number, found "
+                           "'notANumber' (from $d2, " + (dir / "system/params").string() + ":1)");
+    fs::remove_all(dir);
+}

@@ -226,7 +226,7 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
         EXPECT_NEAR(dvdt[1], fused[1], 1e-6 * fused.norm());
         EXPECT_NE(t.laminar.norm(), 0.0);
         EXPECT_NE(t.diffusion, 0.0);
-        const double drhodt = t.continuity + t.diffusion + t.wallContinuity;
+        const double drhodt = t.continuity + t.diffusion + t.wallContinuity + t.wallLimit;
         EXPECT_NEAR(drhodt, sys.fluid.drhodt[a], 1e-6 * std::abs(drhodt) + 1e-9);
         if (a < 8) EXPECT_NE(t.wallPressure.norm(), 0.0); // the bottom row sees the wall
     }

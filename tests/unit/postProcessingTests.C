@@ -62,7 +62,8 @@ TEST(SectionFlow, CountsWaterOnly)
 // error (it would never see water), above all of them a warning (water may rise there).
 TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
 {
-    const System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; }); // x 0.05 .. 3.95, y -0.35 .. 0.95
+    // particles at x 0.05 .. 3.95, y -0.35 .. 0.95; a sample sees them within 2h = 0.3
+    const System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; });
     const auto make = [&](const std::string& text) {
         return makeFunctionObjects(Dictionary::parse(text, "system/controlDict"), "/nonexistent", 0.0, 1.0, 6, sys);
     };
@@ -79,7 +80,9 @@ TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
     };
     EXPECT_EQ(errorOf("probes { type probes; fields (p); probeLocations ((1 0.5 0)\n (5 0.5 0)); }"),
               "system/controlDict:1: keyword 'probeLocations': probe 1 at (5 0.5 0) lies outside the case's particles "
-              "(x from 0.05 to 3.95, y from -0.35 to 0.95): it would never sample water");
+              "(x from -0.25 to 4.25, y from -0.65 to 1.25): it would never sample water");
+    // on the edge of the water's box, within the support: accepted
+    EXPECT_EQ(make("probes { type probes; fields (p); probeLocations ((4.1 0.5 0)); }").size(), 1u);
     EXPECT_NE(errorOf("probes { type probes; fields (p); probeLocations ((1 -2 0)); }").find("probe 0 at (1 -2 0) lies "
                                                                                            "outside"),
               std::string::npos);

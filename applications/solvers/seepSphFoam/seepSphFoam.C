@@ -35,8 +35,9 @@ extern "C" void requestStop(int signal)
 // A run that would take weeks is more likely a mistake (endTime in ms, dp a tenth of what was
 // meant) than a plan: warned after the first step, from its time step and the measured cost of a
 // particle-step (about 500 ns a rate evaluation on one core, docs/performance.md).
-void warnIfAbsurdlyLong(const SolverCase& c, const TimeStepper::Step& first, int evaluationsPerStep)
+void warnIfAbsurdlyLong(const SolverCase& c, const TimeStepper::Step& first, int evaluationsPerStep, bool dryRun)
 {
+    if (c.controls.stopAt == StopAt::steadyState) return; // endTime is only its cap
     const double steps = (c.controls.endTime - c.time) / first.choice.dt;
     const double seconds = steps * double(c.sys.fluid.size()) * evaluationsPerStep * 500e-9 / omp_get_max_threads();
     const double week = 7 * 86400.0;
@@ -44,8 +45,9 @@ void warnIfAbsurdlyLong(const SolverCase& c, const TimeStepper::Step& first, int
     std::ostringstream m;
     m << std::setprecision(3) << "endTime " << c.controls.endTime << " s at the first time step " << first.choice.dt
       << " s (limited by " << first.choice.limit << ") is about " << steps << " steps, at least " << seconds / 86400.0
-      << " days on " << omp_get_max_threads() << " thread(s): check endTime, dp and the time-step limits in "
-      << "system/sphSchemes (seepSphFoam -dryRun times a few steps on this machine)";
+      << " days on " << omp_get_max_threads() << " thread(s): check endTime, dp and the time-step limits "
+      << "(maxCo, maxDeltaT, ... in system/controlDict)"
+      << (dryRun ? "" : "; seepSphFoam -dryRun times a few steps on this machine");
     warnInput((c.caseDir / "system/controlDict").string(), 0, m.str());
 }
 
@@ -65,7 +67,7 @@ int dryRun(SolverCase& c)
               << " in all; dp = " << sys.dp << " m, h = " << sys.h << " m, c0 = " << sys.constants.eos.c0 << " m/s\n";
     const auto first = stepper.advance(c);
     std::cout << "First time step " << first.choice.dt << " s, limited by " << first.choice.limit << '\n';
-    warnIfAbsurdlyLong(c, first, stepper.evaluationsPerStep());
+    warnIfAbsurdlyLong(c, first, stepper.evaluationsPerStep(), true);
     // time steps for at least 2 s of wall time or 1000 steps, whichever comes first
     const auto t0 = std::chrono::steady_clock::now();
     const double simulated0 = c.time;
@@ -133,7 +135,7 @@ int run(const Arguments& args)
                       << " (time directories, lastGood.vtp, failing.vtp)\n\n";
             throw DivergenceError(at.str() + e.what(), e.index());
         }
-        if (c.step == c.startStep() + 1) warnIfAbsurdlyLong(c, step, stepper.evaluationsPerStep());
+        if (c.step == c.startStep() + 1) warnIfAbsurdlyLong(c, step, stepper.evaluationsPerStep(), false);
         c.executeFunctions();
         const bool steadyNow = steady && steady->reached(c.time, sys, *c.rates, std::cout);
         if (step.writeNow || steadyNow) log.output([&] { c.writeTime(); });
