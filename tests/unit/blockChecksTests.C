@@ -2,6 +2,8 @@
 // BlockOverlaps.C): errors name the file, the line and the keyword; warnings go to stderr.
 #include "ParticleBlocks.H"
 
+#include "InputErrorText.H"
+
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -14,19 +16,7 @@ namespace {
 // the paper's dam: its constants and zones; the kernel support 2h is 3 dp (h = 1.5 dp)
 const std::filesystem::path damCase = std::filesystem::path(SEEPSPH_SOURCE_DIR) / "tutorials/seepage/rectangularDam";
 
-std::string errorOf(const std::function<void()>& action)
-{
-    try
-    {
-        action();
-    }
-    catch (const InputError& e)
-    {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return "";
-}
+const auto errorOf = test::inputErrorOf;
 
 ParticleTable generate(const std::string& blocks, double dp = 0.5)
 {

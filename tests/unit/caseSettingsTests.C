@@ -3,6 +3,8 @@
 #include "CaseSettings.H"
 #include "RunControls.H"
 
+#include "InputErrorText.H"
+
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -12,19 +14,7 @@ using namespace seep;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& action)
-{
-    try
-    {
-        action();
-    }
-    catch (const InputError& e)
-    {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return "";
-}
+const auto errorOf = test::inputErrorOf;
 
 RunControls controls(const std::string& text)
 {

@@ -228,6 +228,9 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
         EXPECT_NE(t.diffusion, 0.0);
         const double drhodt = t.continuity + t.diffusion + t.wallContinuity + t.wallLimit;
         EXPECT_NEAR(drhodt, sys.fluid.drhodt[a], 1e-6 * std::abs(drhodt) + 1e-9);
-        if (a < 8) EXPECT_NE(t.wallPressure.norm(), 0.0); // the bottom row sees the wall
+        if (a < 8) // the bottom row sees the wall
+        {
+            EXPECT_NE(t.wallPressure.norm(), 0.0);
+        }
     }
 }

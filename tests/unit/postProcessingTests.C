@@ -1,5 +1,6 @@
 // Function objects measured on particle sets whose answer is known exactly.
 #include "FunctionObject.H"
+#include "InputErrorText.H"
 #include "SectionFlow.H"
 
 #include <gtest/gtest.h>
@@ -67,17 +68,7 @@ TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
     const auto make = [&](const std::string& text) {
         return makeFunctionObjects(Dictionary::parse(text, "system/controlDict"), "/nonexistent", 0.0, 1.0, 6, sys);
     };
-    const auto errorOf = [&](const std::string& text) {
-        try
-        {
-            make(text);
-        }
-        catch (const InputError& e)
-        {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
+    const auto errorOf = [&](const std::string& text) { return test::inputErrorOf([&] { make(text); }); };
     EXPECT_EQ(errorOf("probes { type probes; fields (p); probeLocations ((1 0.5 0)\n (5 0.5 0)); }"),
               "system/controlDict:1: keyword 'probeLocations': probe 1 at (5 0.5 0) lies outside the case's particles "
               "(x from -0.25 to 4.25, y from -0.65 to 1.25): it would never sample water");
