@@ -11,8 +11,6 @@ namespace seep {
 
 namespace {
 
-bool isWater(const std::string& type) { return type == "fluid" || type == "inlet" || type == "outlet"; }
-
 // Water in soil is the mixture; a wall in soil (a cut-off wall, a sheet pile) is where the water
 // cannot be, whatever soil particles lie under it.
 bool mayOverlap(const BlockRows& a, const BlockRows& b)

@@ -1,5 +1,7 @@
 #include "CaseSettings.H"
 
+#include "DragLawTable.H"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -125,7 +127,8 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
         z.checkKeywords({"dragLaw", "D50", "k", "K", "porosity", "rhoPartial", "rhoIntrinsic"});
         SoilZone s;
         s.name = e.keyword;
-        s.law = z.getWord("dragLaw", {"Darcy", "Ergun"}) == "Darcy" ? DragLawType::darcy : DragLawType::ergun;
+        s.law = z.getWord("dragLaw", DragLawTable::types());
+        const auto law = DragLawTable::constructor(s.law)(z);
 
         // porosity, given directly or from the soil's partial and intrinsic densities
         const bool densities = z.found("rhoPartial") || z.found("rhoIntrinsic");
@@ -172,8 +175,7 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
             s.permeability = K * c.mu / (c.eos.rho0 * g); // K = k rho g / mu
         }
         if (!(c.mu > 0.0)) z.fail("dragLaw", "the drag law needs a positive viscosity mu in transportProperties");
-        s.drag.linear = c.mu / s.permeability;
-        s.drag.quadratic = s.law == DragLawType::ergun ? ergunBeta(s.permeability, s.porosity) : 0.0;
+        s.drag = law->coefficients(s.permeability, s.porosity, c.mu);
         zones.push_back(s);
     }
     return zones;

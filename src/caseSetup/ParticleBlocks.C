@@ -334,7 +334,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
             b.checkKeywords({"type", "box", "sides", "layers"});
             Box2 box = readBox(b);
             const int layers = b.getOrDefault<int>("layers", support);
-            // Dummy particles must fill the support of the water at the wall (shared/notes/model.md, walls)
+            // Dummy particles must fill the support of the water at the wall (docs/model.md, walls)
             if (layers < support)
                 b.fail("layers", "a wall needs at least " + std::to_string(support) +
                                      " layers to fill the kernel support (2h) of the water beside it");

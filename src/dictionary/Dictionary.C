@@ -113,7 +113,7 @@ bool isName(const Token* token)
 
 Token punctuation(char c, const SourcePosition& where)
 {
-    return Token{Token::Type::punctuation, std::string(1, c), where};
+    return Token{Token::Type::punctuation, std::string(1, c), where, {}};
 }
 
 std::string shown(const Token& token)
@@ -280,7 +280,7 @@ private:
         while (!atEnd()) {
             if (at() == '"') {
                 advance();
-                return Token{Token::Type::string, text, {file_, startLine}};
+                return Token{Token::Type::string, text, {file_, startLine}, {}};
             }
             if (at() == '\\' && (at(1) == '"' || at(1) == '\\')) advance();
             text += at();
@@ -298,7 +298,7 @@ private:
         while (!atEnd() && isWordChar(at())) advance();
         std::string text = text_.substr(start, pos_ - start);
         const Token::Type type = isNumber(text) ? Token::Type::number : Token::Type::word;
-        return Token{type, std::move(text), {file_, line}};
+        return Token{type, std::move(text), {file_, line}, {}};
     }
 };
 
@@ -618,7 +618,7 @@ void DictionaryParser::appendTokens(const Dictionary& dict, std::vector<Token>& 
 {
     out.push_back(punctuation('{', dict.where_));
     for (const Entry& entry : dict.entries_) {
-        out.push_back(Token{Token::Type::word, entry.keyword, entry.where});
+        out.push_back(Token{Token::Type::word, entry.keyword, entry.where, {}});
         if (entry.isDict()) {
             appendTokens(*entry.dict, out);
         } else {

@@ -1,4 +1,12 @@
-# Header-only: the equations, templated on the dimension D.
+# Header-only: the equations, templated on the dimension D, one folder a subject:
+#   terms/            the pair terms of the fused pass, and the list of them
+#   rates/            the rate evaluation: neighbour sets, the fused pass, the divergence report
+#   walls/            dummy-wall state and impermeability
+#   soil/             drag laws and the water's coupling to the fixed soil
+#   boundaries/       inlet and outlet buffers
+#   timeIntegration/  the integrators and the adaptive time step
 add_library(seepPhysics INTERFACE)
-target_include_directories(seepPhysics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/terms)
+target_include_directories(seepPhysics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/terms ${CMAKE_CURRENT_SOURCE_DIR}/rates ${CMAKE_CURRENT_SOURCE_DIR}/walls
+    ${CMAKE_CURRENT_SOURCE_DIR}/soil ${CMAKE_CURRENT_SOURCE_DIR}/boundaries ${CMAKE_CURRENT_SOURCE_DIR}/timeIntegration)
 target_link_libraries(seepPhysics INTERFACE seepSph)

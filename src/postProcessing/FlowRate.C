@@ -6,11 +6,14 @@
 namespace seep {
 
 template<>
-FlowRate<2>::FlowRate(const std::string& name, const std::filesystem::path& dir, double interval,
-                      double startTime, const System<2>& sys)
-    : FunctionObject<2>(name, interval, startTime), lastTime_(startTime), lastIn_(sys.counters.volumeIn),
-      lastOut_(sys.counters.volumeOut), out_(dir / "flowRate.dat")
-{}
+FlowRate<2>::FlowRate(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), lastTime_(a.startTime), lastIn_(a.sys.counters.volumeIn),
+      lastOut_(a.sys.counters.volumeOut), out_(a.seriesDir / "flowRate.dat")
+{
+    a.dict.checkKeywords({"type", "writeInterval", "writeControl"});
+}
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, flowRate, makeFunctionObject<FlowRate<2>>)
 
 template<>
 void FlowRate<2>::write(double time, const System<2>& sys, const RateEvaluator<2>&)

@@ -13,8 +13,7 @@ template<int D>
 class FlowRate final : public FunctionObject<D>
 {
 public:
-    FlowRate(const std::string& name, const std::filesystem::path& dir, double interval, double startTime,
-             const System<D>& sys);
+    explicit FlowRate(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
 private:

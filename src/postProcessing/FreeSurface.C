@@ -50,10 +50,11 @@ double refine(ColumnProblem& problem, double lo, double hi, double tolerance)
 } // namespace
 
 template<>
-FreeSurface<2>::FreeSurface(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
-                            double interval, double startTime, int timePrecision, const System<2>& sys)
-    : FunctionObject<2>(name, interval, startTime), dir_(dir), timePrecision_(timePrecision)
+FreeSurface<2>::FreeSurface(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), dir_(a.dir), timePrecision_(a.timePrecision)
 {
+    const Dictionary& d = a.dict;
+    const System<2>& sys = a.sys;
     d.checkKeywords({"type", "writeInterval", "writeControl", "xRange", "spacing", "threshold"});
     double x0 = sys.domainMin[0], x1 = sys.domainMax[0];
     if (d.found("xRange"))
@@ -62,6 +63,11 @@ FreeSurface<2>::FreeSurface(const std::string& name, const Dictionary& d, const 
         x0 = r[0];
         x1 = r[1];
         if (!(x1 > x0)) d.fail("xRange", "xRange (xmin xmax) needs xmax > xmin");
+        const SampleExtent& e = a.extent;
+        std::ostringstream what;
+        what << "xRange (" << r[0] << ' ' << r[1] << ")";
+        if (!(std::max(r[0], e.x0) < std::min(r[1], e.x1)))
+            e.check(d, "xRange", what.str(), r[0] < e.x0 ? r[0] : r[1], 0.0, false);
     }
     const double spacing = d.getOrDefault<double>("spacing", sys.dp);
     if (!(spacing > 0.0)) d.fail("spacing", "spacing must be positive");
@@ -71,6 +77,8 @@ FreeSurface<2>::FreeSurface(const std::string& name, const Dictionary& d, const 
     yMin_ = sys.domainMin[1];
     yMax_ = sys.domainMax[1];
 }
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, freeSurface, makeFunctionObject<FreeSurface<2>>)
 
 template<>
 std::vector<double> FreeSurface<2>::surfaceHeights(const System<2>& sys, const RateEvaluator<2>& kernel,

@@ -13,8 +13,7 @@ template<int D>
 class FreeSurface final : public FunctionObject<D>
 {
 public:
-    FreeSurface(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
-                double interval, double startTime, int timePrecision, const System<D>& sys);
+    explicit FreeSurface(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
     // The surface heights at the columns (NaN where a column is dry); public for tests.

@@ -7,7 +7,7 @@ namespace seep {
 
 namespace {
 
-// OpenFOAM's probes layout: columns left-aligned, width precision + 7 (shared/notes/model.md 6)
+// OpenFOAM's probes layout: columns left-aligned, width precision + 7 (docs/model.md 6)
 constexpr int precision = 6;
 constexpr int width = precision + 7;
 
@@ -23,10 +23,10 @@ void header(std::ostream& out, const std::vector<Vec<2>>& points)
 } // namespace
 
 template<>
-Probes<2>::Probes(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
-                  double interval, double startTime)
-    : FunctionObject<2>(name, interval, startTime), p_(dir / "p"), U_(dir / "U")
+Probes<2>::Probes(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), p_(a.seriesDir / "p"), U_(a.seriesDir / "U")
 {
+    const Dictionary& d = a.dict;
     d.checkKeywords({"type", "fields", "probeLocations", "writeInterval", "writeControl"});
     for (const Token& t : d.entry("fields").tokens)
     {
@@ -39,9 +39,18 @@ Probes<2>::Probes(const std::string& name, const Dictionary& d, const std::files
             throw InputError(t.where.file, t.where.line,
                              "keyword 'fields': probes can sample p and U, not '" + t.text + "'");
     }
-    for (const auto& v : d.getVectorList("probeLocations", 3)) points_.push_back(Vec<2>(v[0], v[1]));
+    const auto locations = d.getVectorList("probeLocations", 3);
+    for (const auto& v : locations) points_.push_back(Vec<2>(v[0], v[1]));
     if (points_.empty()) d.fail("probeLocations", "give at least one probe location");
+    for (std::size_t i = 0; i < locations.size(); ++i)
+    {
+        std::ostringstream what;
+        what << "probe " << i << " at (" << locations[i][0] << ' ' << locations[i][1] << ' ' << locations[i][2] << ")";
+        a.extent.check(d, "probeLocations", what.str(), locations[i][0], locations[i][1], true);
+    }
 }
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, probes, makeFunctionObject<Probes<2>>)
 
 template<>
 void Probes<2>::write(double time, const System<2>& sys, const RateEvaluator<2>& kernel)

@@ -14,8 +14,7 @@ template<int D>
 class Probes final : public FunctionObject<D>
 {
 public:
-    Probes(const std::string& name, const Dictionary& d, const std::filesystem::path& dir, double interval,
-           double startTime);
+    explicit Probes(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
 private:

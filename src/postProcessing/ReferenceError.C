@@ -9,11 +9,12 @@
 namespace seep {
 
 template<>
-ReferenceError<2>::ReferenceError(const std::string& name, const Dictionary& d, const std::filesystem::path& caseDir,
-                                  const std::filesystem::path& dir, double interval, double startTime,
-                                  const System<2>& sys)
-    : FunctionObject<2>(name, interval, startTime), out_(dir / "referenceError.dat")
+ReferenceError<2>::ReferenceError(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), out_(a.seriesDir / "referenceError.dat")
 {
+    const Dictionary& d = a.dict;
+    const System<2>& sys = a.sys;
+    const std::filesystem::path& caseDir = a.caseDir;
     d.checkKeywords({"type", "writeInterval", "writeControl", "columns", "threshold"});
     const int columns = d.getOrDefault<int>("columns", 100);
     if (columns < 1) d.fail("columns", "columns must be at least 1");
@@ -32,6 +33,8 @@ ReferenceError<2>::ReferenceError(const std::string& name, const Dictionary& d, 
     for (int c = 0; c < columns; ++c) xs_.push_back(reference_.x0 + (c + 0.5) * L / columns);
     xs_.push_back(reference_.x0 + L - 0.5 * sys.dp); // the face column, last
 }
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, referenceError, makeFunctionObject<ReferenceError<2>>)
 
 template<>
 ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEvaluator<2>& kernel) const

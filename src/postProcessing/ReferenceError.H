@@ -28,8 +28,7 @@ template<int D>
 class ReferenceError final : public FunctionObject<D>
 {
 public:
-    ReferenceError(const std::string& name, const Dictionary& d, const std::filesystem::path& caseDir,
-                   const std::filesystem::path& dir, double interval, double startTime, const System<D>& sys);
+    explicit ReferenceError(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
     ReferenceDistance distance(const System<D>& sys, const RateEvaluator<D>& kernel) const;

@@ -8,14 +8,21 @@
 namespace seep {
 
 template<>
-SectionFlow<2>::SectionFlow(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
-                            double interval, double startTime, const System<2>&)
-    : FunctionObject<2>(name, interval, startTime), out_(dir / "sectionFlow.dat")
+SectionFlow<2>::SectionFlow(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a), out_(a.seriesDir / "sectionFlow.dat")
 {
+    const Dictionary& d = a.dict;
     d.checkKeywords({"type", "writeInterval", "writeControl", "sections"});
     xs_ = d.getScalarList("sections");
     if (xs_.empty()) d.fail("sections", "give at least one section: sections (x1 x2 ...);");
+    for (double x : xs_)
+    {
+        std::ostringstream what;
+        what << "section x = " << x;
+        a.extent.check(d, "sections", what.str(), x, 0.0, false);
+    }
 }
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, sectionFlow, makeFunctionObject<SectionFlow<2>>)
 
 template<>
 double SectionFlow<2>::discharge(const System<2>& sys, double x)

@@ -2,7 +2,7 @@
 // lines x = x_i, from the water particles near each line:
 //     q(x_i) = sum_j V_j u_x,j w(x_j - x_i),   V_j = m_j / rho_j,
 // with w the 1-D Wendland C4 weight of support 2h (integral 1). Each particle stands for its
-// volume of free water moving at the Darcy velocity (shared/notes/model.md section 1), so the sum
+// volume of free water moving at the Darcy velocity (docs/model.md section 1), so the sum
 // is the flux through the line averaged over a band of width about 2h, whatever the walls and the
 // free surface do; on a lattice of spacing h/1.5 the weights sum to 1 within 0.09 % (C2: 0.3 %). (A line integral of the Shepard-
 // interpolated velocity, which the walls' zero velocity pulled down within 2h of the base, read
@@ -21,8 +21,7 @@ template<int D>
 class SectionFlow final : public FunctionObject<D>
 {
 public:
-    SectionFlow(const std::string& name, const Dictionary& d, const std::filesystem::path& dir,
-                double interval, double startTime, const System<D>& sys);
+    explicit SectionFlow(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
     static double discharge(const System<D>& sys, double x);

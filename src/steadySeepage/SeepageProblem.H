@@ -9,7 +9,7 @@
 namespace seep {
 
 // Flow law in head form: hydraulic gradient i = q/K + b |q| q (Darcy: b = 0). With the drag of
-// shared/notes/model.md section 2, K = k g / nu and b = beta / g.
+// docs/model.md section 2, K = k g / nu and b = beta / g.
 struct SeepageLaw
 {
     double K = 1.0; // hydraulic conductivity at vanishing flow [m/s]

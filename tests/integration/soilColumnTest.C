@@ -1,7 +1,7 @@
 // Horizontal soil column in a closed conduit (tests/integration/cases/soilColumn): soil of length
 // L = 2 m between an inlet holding the head H1 = 1.5 m and an outlet holding H2 = 1 m. The flow
 // is 1-D and uniform, so the Darcy velocity must balance the drag law at the gradient
-// i = (H1 - H2)/L = 0.25 (shared/notes/model.md section 4).
+// i = (H1 - H2)/L = 0.25 (docs/model.md section 4).
 // Figures quoted below as measured come from the symplectic time integration, the default until
 // 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"

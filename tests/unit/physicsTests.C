@@ -1,5 +1,5 @@
 // Equation of state, drag law and the soil interpolation (paper eq. 5, 7-8, 16-17 as corrected
-// in shared/notes/model.md).
+// in docs/model.md).
 #include "DragLaw.H"
 #include "EquationOfState.H"
 #include "Kernel.H"
@@ -34,7 +34,7 @@ TEST(EquationOfState, TaitRoundTripAndSoundSpeed)
 
 TEST(DragLaw, PaperNumbers)
 {
-    // shared/notes/model.md section 3: phi = 0.5, D50 = 10 mm
+    // docs/model.md section 3: phi = 0.5, D50 = 10 mm
     const double k = kozenyCarman(0.5, 0.01);
     EXPECT_NEAR(k, 3.3333e-7, 1e-11);
     EXPECT_NEAR(ergunBeta(k, 0.5), 700.0, 0.5);
@@ -209,28 +209,35 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
     sys.domainMin = Vec<2>(-1, -1);
     sys.domainMax = Vec<2>(2, 2);
     const WendlandC6<2> kernel(sys.h);
-    const double eta2 = 0.01 * sys.h * sys.h;
-    const FluidForces<2, WendlandC6<2>, Fourtakas, LaminarViscosity, ArtificialViscosity> forces{
-        kernel, Fourtakas{0.1 * sys.h * 20.0, 1000.0 / 400.0}, LaminarViscosity{1e-3, eta2},
-        ArtificialViscosity{0.02 * 20.0 * sys.h, eta2}};
+    SchemeSettings schemes;
+    schemes.delta = 0.1;
+    schemes.artificialAlpha = 0.02;
+    sys.constants.mu = 1e-3;
+    const auto forces = FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, sys.constants.eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
     sys.setUpCellLists(kernel.support());
     sys.fluidCells.build(sys.fluid.x);
     forces(sys);
     for (std::size_t a : {std::size_t(0), std::size_t(3), std::size_t(27), std::size_t(63)})
     {
         SCOPED_TRACE("particle " + std::to_string(a));
-        const TermRates<2> t = forces.explain(sys, int(a));
-        const Vec<2> dvdt = t.pressure + t.wallPressure + t.laminar + t.artificial + t.gravity;
+        const RateBreakdown<2> t = forces.explain(sys, int(a));
+        const Vec<2> dvdt = t.acceleration();
         const Vec<2> fused = sys.fluid.dvdt[a].cast<double>();
         EXPECT_NEAR(dvdt[0], fused[0], 1e-6 * fused.norm());
         EXPECT_NEAR(dvdt[1], fused[1], 1e-6 * fused.norm());
-        EXPECT_NE(t.laminar.norm(), 0.0);
-        EXPECT_NE(t.diffusion, 0.0);
-        const double drhodt = t.continuity + t.diffusion + t.wallContinuity + t.wallLimit;
+        // every term of the list is on, each part has its label
+        for (const char* label : {"continuity (water)", "continuity (walls)", "density diffusion",
+                                  "pressure gradient (water)", "pressure gradient (walls)", "laminar viscosity",
+                                  "artificial viscosity", "gravity", "wall limiter"})
+            EXPECT_NE(t.find(label), nullptr) << label;
+        ASSERT_EQ(t.parts.size(), 9u);
+        EXPECT_NE(t.find("laminar viscosity")->dvdt.norm(), 0.0);
+        EXPECT_NE(t.find("density diffusion")->drhodt, 0.0);
+        const double drhodt = t.densityRate();
         EXPECT_NEAR(drhodt, sys.fluid.drhodt[a], 1e-6 * std::abs(drhodt) + 1e-9);
         if (a < 8) // the bottom row sees the wall
         {
-            EXPECT_NE(t.wallPressure.norm(), 0.0);
+            EXPECT_NE(t.find("pressure gradient (walls)")->dvdt.norm(), 0.0);
         }
     }
 }

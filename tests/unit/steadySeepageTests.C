@@ -20,7 +20,7 @@ using namespace seep;
 
 namespace {
 
-// The paper's dam (shared/notes/model.md section 3) with the Darcy law K = 0.1 m/s.
+// The paper's dam (docs/model.md section 3) with the Darcy law K = 0.1 m/s.
 SeepageProblem darcyDam()
 {
     SeepageProblem p;

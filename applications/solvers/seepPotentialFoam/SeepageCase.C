@@ -69,8 +69,8 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     c.g = settings.g.norm();
     const double g = c.g, nu = settings.constants.mu / settings.constants.eos.rho0;
     p.law.K = g / (nu / zone->permeability); // K = k g / nu
-    p.law.b = zone->drag.quadratic / g;      // i = q/K + (beta/g)|q| q: shared/notes/model.md section 2
-    c.lawName = zone->law == DragLawType::darcy ? "Darcy" : "Ergun";
+    p.law.b = zone->drag.quadratic / g;      // i = q/K + (beta/g)|q| q: docs/model.md section 2
+    c.lawName = zone->law;
 
     const auto controlsFile = caseDir / "system/seepPotentialDict";
     if (std::filesystem::exists(controlsFile))

@@ -1,5 +1,5 @@
 // seepSphFoam: transient free-surface seepage through fixed saturated soil with weakly
-// compressible SPH (mixture theory; paper in shared/seed, model notes in shared/notes/model.md).
+// compressible SPH (mixture theory; the model in docs/model.md).
 //
 // Each step (TimeStepper.H): rates at the current state -> adaptive time step -> either the
 // symplectic predictor, rates at the half step and corrector, or one Verlet update -> exchange

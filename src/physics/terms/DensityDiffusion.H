@@ -1,46 +1,55 @@
-// delta-SPH density diffusion, paper eq. (13) second term and eq. (14):
-//   d rho_a/dt += delta h c0 (m_b/rho_b) psi_ab . grad_a W_ab,  psi_ab = 2 (rho_a - rho_b) r_ab/|r_ab|^2
-// Applied between fluid particles only (not with walls), as in Molteni and Colagrossi (2009).
+/*---------------------------------------------------------------------------*\
+Description
+    delta-SPH density diffusion, paper eq. (13) second term and eq. (14), between water
+    particles only (not with walls, as in Molteni and Colagrossi 2009):
+
+        d rho_a/dt += delta h c0 (m_b/rho_b) psi_ab . grad_a W_ab,
+        psi_ab = 2 (rho_a - rho_b - rho^H_ab) r_ab / |r_ab|^2
+
+    MolteniColagrossi: rho^H_ab = 0. Fourtakas et al. (2019) subtract the hydrostatic part of the
+    density difference, so that water at rest sees no diffusion and does not drift:
+
+        rho^H_ab = rho0 ((1 + rho0 g.(x_a - x_b)/B)^(1/gamma) - 1) = rho0 g.(x_a - x_b) / c0^2 + O(eps^2)
+
+    with eps = rho0 |g| 2h / B < 1e-3 for any sensible c0, so the linear form is used (no pow per
+    pair). The two differ only in the coefficient rho0/c0^2 of the hydrostatic part (zero for
+    MolteniColagrossi). Kept apart from continuity in Rates::diffusion: the Verlet update lags it
+    (timeIntegration/VerletIntegrator.H).
+
+Usage
+    system/sphSchemes:
+        densityDiffusion { type Fourtakas; delta 0.05; }   // or MolteniColagrossi, none
+\*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "Pair.H"
+#include "Term.H"
 
 namespace seep {
 
-struct NoDensityDiffusion
+struct DensityDiffusion
 {
-    static constexpr bool active = false;
-    template<int D>
-    void add(const Pair<D>&, Rates<D>&) const {}
-};
+    static constexpr const char* name = "density diffusion";
+    static constexpr RateSlot slot = RateSlot::diffusionRate;
+    static constexpr unsigned actsOn = water;
+    static constexpr bool splitBySet = false;
 
-struct MolteniColagrossi
-{
-    static constexpr bool active = true;
-    double deltaHC0; // delta * h * c0
+    bool on = false;
+    double deltaHC0 = 0.0;    // delta h c0
+    double rho0OverC02 = 0.0; // rho0 / c0^2 (Fourtakas), 0 (MolteniColagrossi)
+    Vec<3> g = Vec<3>::Zero();
 
-    template<int D>
-    void add(const Pair<D>& P, Rates<D>& R) const
+    static DensityDiffusion make(const TermContext& c)
     {
-        const double psi = 2.0 * (P.rhoa - P.rhob) / P.r2;
-        R.diffusion += deltaHC0 * P.Vb * psi * P.r.dot(P.gradW);
+        const auto type = c.schemes.diffusion;
+        return {type != DiffusionType::none, c.schemes.delta * c.h * c.eos.c0,
+                type == DiffusionType::fourtakas ? c.eos.rho0 / (c.eos.c0 * c.eos.c0) : 0.0, c.g};
     }
-};
-
-// Fourtakas et al. (2019): subtract the hydrostatic part of the density difference,
-//   rho^H_ab = rho0 ((1 + rho0 g.(x_a - x_b)/B)^(1/gamma) - 1) = rho0 g.(x_a - x_b) / c0^2 + O(eps^2),
-// eps = rho0 |g| 2h / B < 1e-3 for any sensible c0, so the linear form is used (no pow per pair),
-// so that water at rest sees no diffusion and does not drift (Molteni-Colagrossi does).
-struct Fourtakas
-{
-    static constexpr bool active = true;
-    double deltaHC0;
-    double rho0OverC02; // rho0 / c0^2
+    bool active() const { return on; }
 
     template<int D>
     void add(const Pair<D>& P, Rates<D>& R) const
     {
-        const double rhoH = rho0OverC02 * P.gDotRab;
+        const double rhoH = rho0OverC02 * g.template head<D>().dot(P.r); // rho0 g.(x_a - x_b) / c0^2
         const double psi = 2.0 * (P.rhoa - P.rhob - rhoH) / P.r2;
         R.diffusion += deltaHC0 * P.Vb * psi * P.r.dot(P.gradW);
     }

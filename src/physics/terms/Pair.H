@@ -1,4 +1,14 @@
-// What a pair term sees of particle a (the one being updated) and its neighbour b.
+/*---------------------------------------------------------------------------*\
+Description
+    What a pair term sees of particle a (the one being updated) and of one neighbour b, set up
+    once per pair by the fused pass (rates/FluidForces.H), and the rates the terms add to.
+
+    Neighbour sets: the water (fluid and buffer particles) and the dummy walls; a pair term
+    declares which of them it acts on (Term.H).
+
+See also
+    terms/Term.H, rates/NeighbourSets.H
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Vector.H"
@@ -13,14 +23,13 @@ struct Pair
     Vec<D> gradW; // grad_a W_ab
     double mb, rhoa, rhob;
     double Vb;                     // m_b / rho_b
-    double pOverRho2a, pOverRho2b; // p / rho^2 of a and b
+    double pOverRho2a, pOverRho2b; // p / rho^2 of a and b (against walls p_a >= 0: NeighbourSets.H)
     double invRhoa;                // 1 / rho_a
     Vec<D> vab;     // v_a - v_b with b's own velocity (continuity, artificial viscosity)
     Vec<D> vabVisc; // v_a - v_b with the velocity b shows the viscous term (walls: no-slip)
-    double gDotRab; // g . (x_a - x_b), for the hydrostatic density difference
 };
 
-// What the pair terms add up for particle a.
+// What the pair terms add up for particle a. Each term adds to one of the three.
 template<int D>
 struct Rates
 {

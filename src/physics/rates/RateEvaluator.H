@@ -1,6 +1,19 @@
-// One evaluation of the rates d rho/dt and dv/dt of every fluid particle from the current state,
-// in the order the terms depend on each other. The kernel and the terms are chosen once, from
-// system/sphSchemes, and compiled together into one fused pass (FluidForces).
+/*---------------------------------------------------------------------------*\
+Description
+    One evaluation of the rates d rho/dt and dv/dt of every fluid particle from the current
+    state, in the order its parts depend on each other:
+
+        neighbour grid of the water
+        pressure of the water from its density (EquationOfState.H)
+        state of the inlet/outlet buffers (boundaries/OpenBoundaryState.H)
+        state of the dummy walls (walls/WallPressure.H)
+        the fused pass of the pair terms (rates/FluidForces.H)
+        the soil seen by the water, and its drag unless the integrator takes it exactly
+        (soil/SoilCoupling.H)
+
+    The kernel, chosen in system/sphSchemes, is the one compile-time choice: the pass is
+    compiled once per kernel, and makeRateEvaluator picks the instance.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Divergence.H"
@@ -29,11 +42,11 @@ public:
     virtual std::string explain(const System<D>& sys, std::size_t i) const = 0;
 };
 
-template<int D, class Kernel, class Diffusion, class Laminar, class Artificial>
+template<int D, class Kernel>
 class RateEvaluatorFor final : public RateEvaluator<D>
 {
 public:
-    RateEvaluatorFor(FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces, bool explicitDrag)
+    RateEvaluatorFor(FluidForces<D, Kernel> forces, bool explicitDrag)
         : forces_(forces), explicitDrag_(explicitDrag)
     {}
 
@@ -59,7 +72,7 @@ public:
     }
 
 private:
-    FluidForces<D, Kernel, Diffusion, Laminar, Artificial> forces_;
+    FluidForces<D, Kernel> forces_;
     bool explicitDrag_;
 
     static void updateFluidPressure(System<D>& sys)
@@ -77,34 +90,20 @@ template<int D>
 std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, const System<D>& sys)
 {
     using KernelV = std::variant<WendlandC6<D>, WendlandC2<D>, CubicSpline<D>>;
-    using DiffusionV = std::variant<NoDensityDiffusion, MolteniColagrossi, Fourtakas>;
-    using LaminarV = std::variant<NoLaminarViscosity, LaminarViscosity>;
-    using ArtificialV = std::variant<NoArtificialViscosity, ArtificialViscosity>;
-
     const double h = sys.h;
-    const auto& eos = sys.constants.eos;
     KernelV kernel = s.kernel == KernelType::wendlandC6   ? KernelV(WendlandC6<D>(h))
                      : s.kernel == KernelType::wendlandC2 ? KernelV(WendlandC2<D>(h))
                                                           : KernelV(CubicSpline<D>(h));
-    const double deltaHC0 = s.delta * h * eos.c0;
-    DiffusionV diffusion = s.diffusion == DiffusionType::none ? DiffusionV(NoDensityDiffusion{})
-                           : s.diffusion == DiffusionType::molteniColagrossi
-                               ? DiffusionV(MolteniColagrossi{deltaHC0})
-                               : DiffusionV(Fourtakas{deltaHC0, eos.rho0 / (eos.c0 * eos.c0)});
-    const double eta2 = 0.01 * h * h;
-    LaminarV laminar = s.laminarViscosity ? LaminarV(LaminarViscosity{sys.constants.mu, eta2})
-                                          : LaminarV(NoLaminarViscosity{});
-    ArtificialV artificial = s.artificialAlpha > 0.0
-                                 ? ArtificialV(ArtificialViscosity{s.artificialAlpha * eos.c0 * h, eta2})
-                                 : ArtificialV(NoArtificialViscosity{});
-
+    Vec<3> g = Vec<3>::Zero();
+    g.template head<D>() = sys.g;
+    const TermContext context{s, h, sys.constants.eos, sys.constants.mu, g};
     return std::visit(
-        [&](auto k, auto d, auto l, auto a) -> std::unique_ptr<RateEvaluator<D>> {
-            using F = FluidForces<D, decltype(k), decltype(d), decltype(l), decltype(a)>;
-            return std::make_unique<RateEvaluatorFor<D, decltype(k), decltype(d), decltype(l), decltype(a)>>(
-                F{k, d, l, a}, s.drag == DragIntegration::explicitEuler);
+        [&](auto k) -> std::unique_ptr<RateEvaluator<D>> {
+            using K = decltype(k);
+            return std::make_unique<RateEvaluatorFor<D, K>>(FluidForces<D, K>::make(k, context),
+                                                            s.drag == DragIntegration::explicitEuler);
         },
-        kernel, diffusion, laminar, artificial);
+        kernel);
 }
 
 } // namespace seep

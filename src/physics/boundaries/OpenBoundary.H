@@ -1,4 +1,4 @@
-// Inlet and outlet buffers (shared/notes/model.md section 5): each stands for a reservoir at
+// Inlet and outlet buffers (docs/model.md section 5): each stands for a reservoir at
 // rest whose free surface is at `level`, beyond a plane normal to x. The buffer is a band
 // `layers * dp` deep behind the plane, filled up to the level (or a lid `top`). Its particles are
 // not integrated: they carry the hydrostatic pressure of the level and move along x with the

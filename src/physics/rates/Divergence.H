@@ -52,18 +52,12 @@ std::string particleState(const FluidParticles<D>& f, std::size_t i)
 template<int D, class Forces>
 std::string explainDivergence(const System<D>& sys, const Forces& forces, std::size_t i)
 {
-    const TermRates<D> t = forces.explain(sys, int(i));
-    std::vector<std::pair<double, std::string>> dv{{t.pressure.norm(), "pressure gradient (water)"},
-                                                   {t.wallPressure.norm(), "pressure gradient (walls)"},
-                                                   {t.laminar.norm(), "laminar viscosity"},
-                                                   {t.artificial.norm(), "artificial viscosity"},
-                                                   {t.gravity.norm(), "gravity"}};
+    const RateBreakdown<D> t = forces.explain(sys, int(i));
+    std::vector<std::pair<double, std::string>> dv, drho;
+    for (const RatePart<D>& p : t.parts)
+        (p.acceleration ? dv : drho).push_back({p.acceleration ? p.dvdt.norm() : std::abs(p.drhodt), p.label});
     const auto& f = sys.fluid;
     if (f.use().soil) dv.push_back({dragRate(f, i) * f.v[i].norm(), "soil drag"});
-    std::vector<std::pair<double, std::string>> drho{{std::abs(t.continuity), "continuity (water)"},
-                                                     {std::abs(t.wallContinuity), "continuity (walls)"},
-                                                     {std::abs(t.diffusion), "density diffusion"},
-                                                     {std::abs(t.wallLimit), "wall limiter"}};
     // largest first, a term that is not finite before all (NaN would break the ordering)
     const auto key = [](double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); };
     const auto byMagnitude = [&](const auto& a, const auto& b) { return key(a.first) > key(b.first); };

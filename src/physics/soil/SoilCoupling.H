@@ -1,4 +1,4 @@
-// What the fluid needs from the fixed soil (shared/notes/model.md section 2):
+// What the fluid needs from the fixed soil (docs/model.md section 2):
 //   S_a   = sum_j V_j W_aj                       soil Shepard sum (1 inside, 0 outside the soil)
 //   phi_a = sum_j V_j phi_j W_aj / S_a            porosity, paper eq. (17); 1 where S_a = 0
 //   and the drag coefficients mu/k and beta interpolated the same way, so that the drag

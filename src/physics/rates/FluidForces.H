@@ -1,0 +1,282 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The fused neighbour pass over the water: continuity with density diffusion and the momentum
+    equation (paper eqs. 13 and 15), declared by its list of pair terms (terms/Term.H,
+    terms/WeaklyCompressibleTerms.H) and its neighbour sets (rates/NeighbourSets.H). For each
+    fluid particle a:
+
+        for each neighbour set S (water, then walls):
+            S.prepare(P)                             a's side of the pair for S
+            for each neighbour b of S within 2h:
+                set up the pair P(a, b) once
+                for each term T acting on S:  T.add(P, R)
+        d rho_a/dt = wallLimited(continuity + diffusion)
+        dv_a/dt    = R.dvdt + g
+
+    The wall limiter: water moving away from a wall relaxes towards the rest density but not
+    beyond it (continuity alone took a splash particle leaving the dam break's lid to 0.59 rho0,
+    a tension of -0.97 B; Droplets.H): where the walls' part of d rho/dt would lower a density at
+    or below rho0, it is dropped.
+
+    explain() sums each term on each set alone over the same pairs (the divergence report,
+    rates/Divergence.H); its labels come from the terms' names and the sets' labels.
+
+    The kernel is a template parameter (a compile-time choice: it sits in every pair); the terms
+    are switched at run time (active()), so the pass is compiled once per kernel.
+
+Outputs (per fluid particle)
+    drhodt, dvdt, isolated (no neighbour at all); with the Verlet scheme (use().lagged) also
+    drhodtWall and drhodtDiffusion, the parts its update treats apart.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "NeighbourSets.H"
+#include "System.H"
+#include "WeaklyCompressibleTerms.H"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace seep {
+
+// One part of a particle's rates: one term on one neighbour set (or on all of them), or a
+// contribution that is not a pair term (gravity, the wall limiter, the soil's drag).
+template<int D>
+struct RatePart
+{
+    std::string label;
+    bool acceleration = false; // a part of dv/dt (else of d rho/dt)
+    double drhodt = 0.0;
+    Vec<D> dvdt = Vec<D>::Zero();
+};
+
+// The rates of one particle part by part, in the order of the list of terms.
+template<int D>
+struct RateBreakdown
+{
+    std::vector<RatePart<D>> parts;
+
+    Vec<D> acceleration() const
+    {
+        Vec<D> a = Vec<D>::Zero();
+        for (const auto& p : parts)
+            if (p.acceleration) a += p.dvdt;
+        return a;
+    }
+    double densityRate() const
+    {
+        double r = 0.0;
+        for (const auto& p : parts)
+            if (!p.acceleration) r += p.drhodt;
+        return r;
+    }
+    const RatePart<D>* find(const std::string& label) const
+    {
+        for (const auto& p : parts)
+            if (p.label == label) return &p;
+        return nullptr;
+    }
+};
+
+template<int D, class Kernel, class Terms = WeaklyCompressibleTerms>
+struct FluidForces
+{
+    Kernel kernel;
+    Terms terms;
+
+    // Builds each term from the case (Term::make).
+    static FluidForces make(const Kernel& kernel, const TermContext& c)
+    {
+        return {kernel, std::apply([&](auto... t) { return Terms{decltype(t)::make(c)...}; }, Terms{})};
+    }
+
+    // Calls visit(P, set) for every neighbour of a within the support in every neighbour set,
+    // and afterSet(set) after each set. False when a has no neighbour at all.
+    template<class Visit, class AfterSet>
+    bool visitPairs(const System<D>& sys, int a, Visit&& visit, AfterSet&& afterSet) const
+    {
+        const auto& f = sys.fluid;
+        const double support2 = kernel.support() * kernel.support();
+        Pair<D> P;
+        P.rhoa = f.rho[a];
+        P.invRhoa = 1.0 / f.rho[a];
+        P.pOverRho2a = f.p[a] * P.invRhoa * P.invRhoa;
+        const Vec<D> xa = f.x[a], va = f.v[a];
+        bool alone = true;
+        const auto visitSet = [&](const auto& set) {
+            using Set = std::decay_t<decltype(set)>;
+            Set::prepare(P);
+            set.cells.forEachCandidate(xa, [&](int b) {
+                if constexpr (Set::containsA)
+                    if (b == a) return;
+                P.r = xa - set.x[b];
+                P.r2 = P.r.squaredNorm();
+                if (P.r2 >= support2) return;
+                alone = false;
+                setUpPair(P, kernel, set, b, va);
+                visit(P, set);
+            });
+            afterSet(set);
+        };
+        std::apply([&](const auto&... set) { (visitSet(set), ...); }, neighbourSetsOf(sys));
+        return !alone;
+    }
+
+    static double wallLimited(double drhodt, double drhodtWater, double rhoa, double rho0)
+    {
+        return drhodt < drhodtWater && rhoa <= rho0 ? drhodtWater : drhodt;
+    }
+
+    // Adds every active term acting on `Set` to R.
+    template<class Set>
+    void addTerms(const Pair<D>& P, Rates<D>& R) const
+    {
+        std::apply(
+            [&](const auto&... term) {
+                const auto add = [&](const auto& t) {
+                    if constexpr ((std::decay_t<decltype(t)>::actsOn & Set::bit) != 0)
+                        if (t.active()) t.add(P, R);
+                };
+                (add(term), ...);
+            },
+            terms);
+    }
+
+    void operator()(System<D>& sys) const
+    {
+        auto& f = sys.fluid;
+        const Vec<D> g = sys.g;
+        const double rho0 = sys.constants.eos.rho0;
+        const auto& order = sys.fluidCells.order();
+        const long n = long(order.size());
+        const bool keepParts = f.use().lagged; // the Verlet update treats them apart
+
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < n; ++k)
+        {
+            const int a = order[k];
+            if (f.kind[a] != Kind::fluid) continue;
+            Rates<D> R;
+            double drhodtWater = 0.0;
+            const bool seen = visitPairs(
+                sys, a,
+                [&](const Pair<D>& P, const auto& set) { addTerms<std::decay_t<decltype(set)>>(P, R); },
+                [&](const auto& set) {
+                    if constexpr (std::decay_t<decltype(set)>::bit == water) drhodtWater = R.drhodt + R.diffusion;
+                });
+            const double drhodt = wallLimited(R.drhodt + R.diffusion, drhodtWater, f.rho[a], rho0);
+            f.drhodt[a] = float(drhodt);
+            if (keepParts)
+            {
+                f.drhodtWall[a] = float(drhodt - drhodtWater);
+                f.drhodtDiffusion[a] = float(R.diffusion);
+            }
+            f.dvdt[a] = (R.dvdt + g).template cast<float>();
+            f.isolated[a] = !seen;
+        }
+    }
+
+    // The rates of particle a part by part: each active term on each set it acts on (or on all
+    // of them, splitBySet false), then gravity and the wall limiter; the same pairs as the pass.
+    RateBreakdown<D> explain(const System<D>& sys, int a) const
+    {
+        RateBreakdown<D> b;
+        constexpr std::size_t nTerms = std::tuple_size_v<Terms>, nSets = std::tuple_size_v<NeighbourSets<D>>;
+        std::array<std::array<int, nSets>, nTerms> partOf{}; // index into b.parts, -1: none
+        std::array<const char*, nSets> setLabel{};
+        forEachSet([&](auto s, auto setType) { setLabel[s] = decltype(setType)::type::label; });
+        forEachTerm([&](auto i, const auto& t) {
+            using T = std::decay_t<decltype(t)>;
+            int shared = -1;
+            forEachSet([&](auto s, auto setType) {
+                partOf[i][s] = -1;
+                if (!((T::actsOn & decltype(setType)::type::bit) && t.active())) return;
+                if (T::splitBySet || shared < 0)
+                {
+                    RatePart<D> p;
+                    p.label = T::splitBySet ? std::string(T::name) + " (" + setLabel[s] + ")" : T::name;
+                    p.acceleration = T::slot == RateSlot::acceleration;
+                    b.parts.push_back(p);
+                    shared = int(b.parts.size()) - 1;
+                }
+                partOf[i][s] = shared;
+            });
+        });
+        Rates<D> all; // every term together, as the pass sums them (for the wall limiter)
+        double drhodtWater = 0.0;
+        visitPairs(
+            sys, a,
+            [&](const Pair<D>& P, const auto& set) {
+                using Set = std::decay_t<decltype(set)>;
+                constexpr std::size_t s = setIndex<Set>();
+                addTerms<Set>(P, all);
+                forEachTerm([&](auto i, const auto& t) {
+                    using T = std::decay_t<decltype(t)>;
+                    if constexpr ((T::actsOn & Set::bit) != 0)
+                    {
+                        if (partOf[i][s] < 0) return;
+                        Rates<D> R;
+                        t.add(P, R);
+                        RatePart<D>& p = b.parts[std::size_t(partOf[i][s])];
+                        if constexpr (T::slot == RateSlot::acceleration)
+                            p.dvdt += R.dvdt;
+                        else
+                            p.drhodt += T::slot == RateSlot::densityRate ? R.drhodt : R.diffusion;
+                    }
+                });
+            },
+            [&](const auto& set) {
+                if constexpr (std::decay_t<decltype(set)>::bit == water) drhodtWater = all.drhodt + all.diffusion;
+            });
+        const double sum = all.drhodt + all.diffusion;
+        b.parts.push_back({"gravity", true, 0.0, sys.g});
+        b.parts.push_back({"wall limiter", false,
+                           wallLimited(sum, drhodtWater, sys.fluid.rho[a], sys.constants.eos.rho0) - sum,
+                           Vec<D>::Zero()});
+        return b;
+    }
+
+private:
+    template<class T>
+    struct TypeTag
+    {
+        using type = T;
+    };
+
+    template<class F>
+    void forEachTerm(F&& f) const
+    {
+        forEachIndex<std::tuple_size_v<Terms>>([&](auto i) { f(i, std::get<decltype(i)::value>(terms)); });
+    }
+    template<class F>
+    static void forEachSet(F&& f)
+    {
+        forEachIndex<std::tuple_size_v<NeighbourSets<D>>>([&](auto i) {
+            f(i, TypeTag<std::tuple_element_t<decltype(i)::value, NeighbourSets<D>>>{});
+        });
+    }
+    template<std::size_t N, class F>
+    static void forEachIndex(F&& f)
+    {
+        forEachIndexOf(f, std::make_index_sequence<N>{});
+    }
+    template<class F, std::size_t... I>
+    static void forEachIndexOf(F& f, std::index_sequence<I...>)
+    {
+        (f(std::integral_constant<std::size_t, I>{}), ...);
+    }
+    template<class Set, std::size_t I = 0>
+    static constexpr std::size_t setIndex()
+    {
+        if constexpr (std::is_same_v<std::tuple_element_t<I, NeighbourSets<D>>, Set>)
+            return I;
+        else
+            return setIndex<Set, I + 1>();
+    }
+};
+
+} // namespace seep

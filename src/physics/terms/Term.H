@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+Description
+    What a pair term of the fused pass (rates/FluidForces.H) is: a small type that adds one
+    sum of the equations to the rates of particle a, pair by pair. The pass is declared by the
+    list of its terms (terms/WeaklyCompressibleTerms.H); everything it does with a term comes
+    from these members:
+
+        static constexpr const char* name;      // in the divergence explanation
+        static constexpr RateSlot slot;         // the rate it adds to: densityRate, diffusionRate
+                                                // (d rho/dt, kept apart) or acceleration (dv/dt)
+        static constexpr unsigned actsOn;       // the neighbour sets: water | walls
+        static constexpr bool splitBySet;       // explained per set: "name (water)", "name (walls)"
+        static Term make(const TermContext&);   // its coefficients from the case
+        bool active() const;                    // false: switched off in this case (run time)
+        template<int D> void add(const Pair<D>&, Rates<D>&) const;
+
+    A term switched off at run time costs one predictable branch a pair; only the kernel is a
+    compile-time choice (RateEvaluator.H), so the pass is compiled once per kernel.
+
+Usage
+    A new term is a header in terms/ and its line in the list of terms:
+
+        struct SurfaceTension
+        {
+            static constexpr const char* name = "surface tension";
+            static constexpr RateSlot slot = RateSlot::acceleration;
+            static constexpr unsigned actsOn = water;
+            static constexpr bool splitBySet = false;
+            double sigma;
+            static SurfaceTension make(const TermContext& c) { return {c.schemes.sigma}; }
+            bool active() const { return sigma > 0.0; }
+            template<int D> void add(const Pair<D>& P, Rates<D>& R) const { ... }
+        };
+
+See also
+    docs/architecture.md (adding a pair term), terms/Pair.H
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "EquationOfState.H"
+#include "Pair.H"
+#include "SchemeSettings.H"
+
+namespace seep {
+
+// The neighbour sets a term can act on (bits of Term::actsOn).
+enum NeighbourSetBit : unsigned { water = 1u, walls = 2u };
+
+enum class RateSlot { densityRate, diffusionRate, acceleration };
+
+// What a term's make() may read: the schemes of system/sphSchemes and the case's constants.
+struct TermContext
+{
+    const SchemeSettings& schemes;
+    double h;                        // smoothing length
+    const TaitEquationOfState& eos;  // rho0, c0
+    double mu;                       // dynamic viscosity
+    Vec<3> g;                        // gravity (the first D components used)
+};
+
+} // namespace seep
