@@ -15,7 +15,7 @@ namespace {
 // cannot be, whatever soil particles lie under it.
 bool mayOverlap(const BlockRows& a, const BlockRows& b)
 {
-    return a.type == "soil" ? b.type != "soil" : b.type == "soil";
+    return (a.material == BlockMaterial::soil) != (b.material == BlockMaterial::soil);
 }
 
 struct Overlap

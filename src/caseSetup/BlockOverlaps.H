@@ -4,6 +4,7 @@
 // particles of different blocks closer than 0.75 dp mean the blocks overlap.
 #pragma once
 
+#include "BlockType.H"
 #include "Dictionary.H"
 #include "ParticleTable.H"
 
@@ -17,7 +18,8 @@ namespace seep {
 struct BlockRows
 {
     std::string name;
-    std::string type; // fluid, soil, wall, inlet, outlet
+    std::string type; // its `type` (fluid, soil, wall, inlet, outlet, ...)
+    BlockMaterial material;
     SourcePosition where;
     std::size_t first = 0, end = 0;
 };

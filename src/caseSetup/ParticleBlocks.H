@@ -1,34 +1,34 @@
-// system/blockParticlesDict: the resolution dp, the geometry blocks that become particles, the
-// inlet/outlet buffers and the domain box. Blocks are boxes on the lattice of spacing dp:
-//   fluid   box (x0 y0) (x1 y1); level Y (free surface for the hydrostatic start; default top);
-//           U (ux uy) (initial velocity, default 0); or instead of level and U
-//           `surface seepPotentialFoam;`: the water of the steady seepage solution in the box (below
-//           its free surface, with its pressure and Darcy velocity; run seepPotentialFoam first)
-//   soil    box ...; zone NAME (a zone of constant/porousProperties)
-//   wall    box ...; either filled with dummy particles, or with `sides (bottom left right top)`
-//           the box is the space they enclose and `layers N` dummy layers are put outside those sides
-//   inlet   plane X; direction +1|-1 (flow along x); level Y; layers N; base Y0; top Y1 (the
-//           buffer is filled from base to min(level, top): a top below the level is a closed
-//           conduit under pressure)
-//   outlet  the same; the buffer lies downstream of the plane
+/*---------------------------------------------------------------------------*\
+Description
+    system/blockParticlesDict: the resolution dp, the geometry blocks that become particles, the
+    inlet/outlet buffers and the domain box. Each block's `type` selects its block type from
+    BlockTypeTable (blocks/: fluid, soil, wall, inlet, outlet; each file says its entries). After
+    every block: the overlap check (BlockOverlaps.H) and the warnings about levels against the
+    dam's crest and base.
+
+Usage
+    dp      0.25;
+    blocks
+    {
+        dam      { type soil;  box (0 0) (5 10); zone dam; }
+        base     { type wall;  box (-7 -0.75) (8 0); }
+        upstream { type inlet; plane 0; level 10; }
+    }
+    domain  (-8 -1) (9 15);   // optional: water beyond it is removed and counted lost
+\*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "BlockGeometry.H"
 #include "CaseSettings.H"
 #include "Dictionary.H"
 #include "OpenBoundary.H"
 #include "ParticleTable.H"
 
-#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace seep {
-
-struct Box2
-{
-    std::array<double, 2> lower{}, upper{};
-};
 
 struct ParticleBlocks
 {

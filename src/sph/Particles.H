@@ -15,6 +15,9 @@ namespace seep {
 
 // Values written to the `type` field (stable: they are stored in case files).
 enum class Kind : std::uint8_t { fluid = 0, wall = 1, soil = 2, inlet = 3, outlet = 4 };
+// Their names, in the order of the values (blockParticles' counts).
+constexpr const char* kindNames[] = {"fluid", "wall", "soil", "inlet", "outlet"};
+constexpr int kindCount = int(sizeof(kindNames) / sizeof(kindNames[0]));
 
 // The optional arrays of the water, each kept only where the case uses it (a term a case does
 // not use costs nothing, memory included): `lagged` for the Verlet scheme (VerletIntegrator.H),

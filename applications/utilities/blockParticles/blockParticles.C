@@ -29,10 +29,9 @@ int main(int argc, char** argv)
 
             std::map<long, long> count;
             for (long t : table.type) ++count[t];
-            const char* names[] = {"fluid", "wall", "soil", "inlet", "outlet"};
             std::cout << "Particles written to " << (dir / "0").string() << " with dp = "
                       << readParticleBlocks(blocks, settings).dp << " m:\n";
-            for (int t = 0; t < 5; ++t) std::cout << "    " << names[t] << ' ' << count[t] << '\n';
+            for (int t = 0; t < kindCount; ++t) std::cout << "    " << kindNames[t] << ' ' << count[t] << '\n';
             std::cout << "    total " << table.size() << "\n\nEnd\n";
             return 0;
         },

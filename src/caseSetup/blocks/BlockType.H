@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+Description
+    A block type of system/blockParticlesDict (`type fluid;`, `soil`, `wall`, `inlet`,
+    `outlet`): how a block of that type fills its particles on the dp lattice, what it is made
+    of (which decides what it may share space with: blocks/BlockOverlaps.H), and the open
+    boundary it stands for, if any. Selected by `type` from BlockTypeTable; each type is one
+    file of this folder with its registration line.
+
+Usage
+    A new block type, in blocks/MyBlock.C:
+
+        class MyBlock final : public BlockType
+        {
+        public:
+            BlockMaterial material() const override { return BlockMaterial::wall; }
+            void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
+            {
+                b.checkKeywords({"type", "box", ...});
+                ... build.add(x, U, p, rho, mass, porosity, Kind::wall, zone) ...
+            }
+        };
+        SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, myBlock, [] { return std::make_unique<MyBlock>(); })
+
+See also
+    ParticleBlocks.H (the dictionary, the checks after every block), blocks/BlockGeometry.H
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "BlockGeometry.H"
+#include "CaseSettings.H"
+#include "Dictionary.H"
+#include "OpenBoundary.H"
+#include "ParticleTable.H"
+#include "RunTimeSelectionTable.H"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seep {
+
+// What a block's particles are: water may share the soil's space (its pores), and so may a wall
+// (a cut-off wall); nothing else shares space.
+enum class BlockMaterial { water, soil, wall };
+
+// What the blocks of one dictionary build together: the particle table, and what the checks
+// after the last block need (the dam's extent, the open boundaries and their dictionaries).
+struct BlockBuild
+{
+    const CaseSettings& settings;
+    std::filesystem::path caseDir; // where `surface seepPotentialFoam` finds the steady solution
+    double dp;
+    int support; // dp layers of the kernel support (2h)
+    ParticleTable& table;
+    long nextId = 0;
+
+    std::vector<Box2> soilBoxes, solidWalls; // soil and filled wall blocks: the dam (warnAboutCrest)
+    std::vector<OpenBoundary> open;
+    std::vector<const Dictionary*> openDicts;
+
+    // Adds one particle with the next id.
+    void add(const Vector3& x, const Vector3& U, double p, double rho, double mass, double porosity, Kind kind,
+             long zone = -1)
+    {
+        table.add(x, U, p, rho, mass, porosity, long(kind), nextId++, zone);
+    }
+    // Mass of a water (or wall) particle: rho0 dp^2.
+    double waterMass() const { return settings.constants.eos.rho0 * dp * dp; }
+};
+
+class BlockType
+{
+public:
+    virtual ~BlockType() = default;
+    virtual BlockMaterial material() const = 0;
+    // Fills the particles of block `name` (dictionary b) into build.table, after checking b.
+    virtual void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const = 0;
+    // The inlet or outlet the block is, for the solver (read without generating); none by default.
+    virtual std::optional<OpenBoundary> boundary(const std::string&, const Dictionary&, double /*dp*/,
+                                                 int /*support*/) const
+    {
+        return std::nullopt;
+    }
+};
+
+using BlockTypeTable = RunTimeSelectionTable<BlockType>;
+
+// The type of block b (its `type`, an error listing the registered ones if unknown).
+std::unique_ptr<BlockType> makeBlockType(const Dictionary& b);
+
+} // namespace seep

@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+Description
+    `type fluid;` water on the dp lattice of a box, at rest in hydrostatic state below its free
+    surface `level` (default the box's top) with an initial velocity U, or, with
+    `surface seepPotentialFoam;`, the water of the steady seepage solution in the box: below its
+    free surface, with its pore pressure and Darcy velocity (run seepPotentialFoam first).
+
+Usage
+    reservoir { type fluid; box (-7 0) (0 10); level 10; U (0 0); }
+    dam       { type fluid; box (0 0) (5 10); surface seepPotentialFoam; }
+\*---------------------------------------------------------------------------*/
+#include "BlockType.H"
+#include "SteadySolutionFile.H"
+
+#include <memory>
+#include <sstream>
+
+namespace seep {
+
+namespace {
+
+// The level of a fluid block is its free surface: the particles above it would start without pressure.
+void checkFluidLevel(const Dictionary& b, const Box2& box, double level, double dp)
+{
+    if (level < box.upper[1] - 0.5 * dp)
+    {
+        std::ostringstream m;
+        m << "level " << level << " lies " << (level < box.lower[1] ? "below the bottom" : "inside")
+          << " of the box (y from " << box.lower[1] << " to " << box.upper[1]
+          << "): the water above it would hang without pressure; the level is the free surface, at or above the "
+             "box's top (lower the box's top to the level)";
+        b.fail("level", m.str());
+    }
+}
+
+// The water of the steady seepage solution that seepPotentialFoam wrote
+// (postProcessing/seepPotentialFoam/head.vti), on the lattice of the box below the steady free
+// surface, with its pore pressure and Darcy velocity.
+void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& build)
+{
+    b.getWord("surface", {"seepPotentialFoam"});
+    if (b.found("level") || b.found("U"))
+        b.fail(b.found("level") ? "level" : "U",
+               "a block filled from the steady seepage solution (surface seepPotentialFoam) takes its level and U "
+               "from it: remove this entry");
+    const auto file = build.caseDir / "postProcessing/seepPotentialFoam/head.vti";
+    SteadySolutionFile f;
+    try
+    {
+        f = readSteadySolutionFile(file);
+    }
+    catch (const std::runtime_error& e)
+    {
+        b.fail("surface", e.what());
+    }
+    const SteadySolution& s = f.solution;
+    const double L = s.nx * s.hx, tol = 1e-9 * std::max(1.0, L);
+    if (box.lower[0] < f.x0 - tol || box.upper[0] > f.x0 + L + tol || box.lower[1] < f.y0 - tol)
+        b.fail("box", "the box must lie within the soil block that seepPotentialFoam solved (x from " +
+                          std::to_string(f.x0) + " to " + std::to_string(f.x0 + L) + ", above y = " +
+                          std::to_string(f.y0) + ")");
+    const auto& eos = build.settings.constants.eos;
+    const double g = build.settings.g.norm();
+    const double dp = build.dp;
+    for (double y : lattice(box.lower[1], box.upper[1], dp))
+        for (double x : lattice(box.lower[0], box.upper[0], dp))
+        {
+            const double xl = x - f.x0, yl = y - f.y0;
+            if (yl > s.surfaceAt(xl)) continue;
+            const double p = eos.rho0 * g * s.pressureHeadAt(xl, yl);
+            build.add({x, y, 0.0}, {s.qxAt(xl, yl), s.qyAt(xl, yl), 0.0}, p, eos.density(p), eos.rho0 * dp * dp, 1.0,
+                      Kind::fluid);
+        }
+}
+
+class FluidBlock final : public BlockType
+{
+public:
+    BlockMaterial material() const override { return BlockMaterial::water; }
+
+    void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
+    {
+        b.checkKeywords({"type", "box", "level", "U", "surface"});
+        const double dp = build.dp;
+        const Box2 box = readBox(b);
+        requireMultiples(b, box, dp);
+        warnIfUnresolved(b, name, "its water", thinnest(box), dp, build.support);
+        if (b.found("surface"))
+        {
+            addSteadySeepageWater(b, box, build);
+            return;
+        }
+        const double level = b.getOrDefault<double>("level", box.upper[1]);
+        checkFluidLevel(b, box, level, dp);
+        std::vector<double> u0{0.0, 0.0};
+        if (b.found("U")) u0 = b.getNumbers("U", 2);
+        for (double y : lattice(box.lower[1], box.upper[1], dp))
+            for (double x : lattice(box.lower[0], box.upper[0], dp))
+            {
+                double p, rho;
+                hydrostatic(build.settings, level, y, p, rho);
+                build.add({x, y, 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(), 1.0, Kind::fluid);
+            }
+    }
+};
+
+} // namespace
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, fluid, [] { return std::make_unique<FluidBlock>(); })
+
+} // namespace seep
