@@ -3,6 +3,11 @@ include(GoogleTest)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(fuzz)
+# one formatting style for the tree (.clang-format; clang-format 14, etc/installDependencies)
+find_program(SEEPSPH_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(SEEPSPH_CLANG_FORMAT)
+    add_test(NAME formatting COMMAND ${PROJECT_SOURCE_DIR}/etc/checkFormatting ${SEEPSPH_CLANG_FORMAT})
+endif()
 # the speed benchmarks need Google Benchmark (Debian: libbenchmark-dev, which etc/installDependencies
 # installs); a plain build without it skips them
 find_package(benchmark QUIET)

@@ -21,8 +21,7 @@ std::optional<Arguments> parseArguments(int argc, char** argv, const std::string
     std::string caseDir = ".";
     po::options_description options("Options");
     options.add_options()("case", po::value<std::string>(&caseDir)->value_name("dir"),
-                          "case directory (default: the current directory)")(
-        "help", "print this usage and exit");
+                          "case directory (default: the current directory)")("help", "print this usage and exit");
     if (offersDryRun) options.add_options()("dryRun", "check the case and estimate the run; write nothing");
     po::variables_map vm;
     try

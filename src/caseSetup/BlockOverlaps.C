@@ -45,7 +45,7 @@ void checkBlockOverlaps(const ParticleTable& table, const std::vector<BlockRows>
     std::sort(sorted.begin(), sorted.end());
 
     std::map<std::pair<std::size_t, std::size_t>, Overlap> overlaps; // (earlier, later) block
-    std::vector<std::size_t> hit; // the earlier blocks that particle i overlaps
+    std::vector<std::size_t> hit;                                    // the earlier blocks that particle i overlaps
     for (const auto& [cell, i] : sorted)
     {
         hit.clear();
@@ -76,10 +76,9 @@ void checkBlockOverlaps(const ParticleTable& table, const std::vector<BlockRows>
     const BlockRows& a = blocks[pair.first];
     const BlockRows& b = blocks[pair.second];
     std::ostringstream m;
-    m << "blocks '" << a.name << "' (" << a.type << ", line " << a.where.line << ") and '" << b.name << "' ("
-      << b.type << ") overlap: " << o.particles << " particle"
-      << (o.particles > 1 ? "s" : "") << " of '" << b.name << "' lie closer than 0.75 dp to those of '" << a.name
-      << "', one at (" << o.x << ' ' << o.y
+    m << "blocks '" << a.name << "' (" << a.type << ", line " << a.where.line << ") and '" << b.name << "' (" << b.type
+      << ") overlap: " << o.particles << " particle" << (o.particles > 1 ? "s" : "") << " of '" << b.name
+      << "' lie closer than 0.75 dp to those of '" << a.name << "', one at (" << o.x << ' ' << o.y
       << "). Only soil may share its space (with water, its pores, or a wall); move or shrink one of the boxes";
     if (overlaps.size() > 1) m << " (" << overlaps.size() - 1 << " more overlapping pair(s) after this one)";
     throw InputError(b.where.file, b.where.line, m.str());

@@ -1,6 +1,7 @@
 #include "CaseSettings.H"
 
 #include "DragLawTable.H"
+#include "WeaklyCompressibleTerms.H"
 
 #include <algorithm>
 #include <cmath>
@@ -52,13 +53,16 @@ Eigen::Vector3d readGravity(const Dictionary& d)
         {
             const bool bracket = (i == 0 && tokens[i].text == "[") || (i + 1 == tokens.size() && tokens[i].text == "]");
             if (bracket) continue;
-            if (tokens[i].type != Token::Type::number) numbers = false;
-            else exponents.push_back(std::strtod(tokens[i].text.c_str(), nullptr)); // 1e400: inf, no throw
+            if (tokens[i].type != Token::Type::number)
+                numbers = false;
+            else
+                exponents.push_back(std::strtod(tokens[i].text.c_str(), nullptr)); // 1e400: inf, no throw
         }
         const std::vector<double> acceleration{0, 1, -2, 0, 0, 0, 0};
         const bool ok = numbers && (exponents.size() == 5 || exponents.size() == 7) &&
                         std::equal(exponents.begin(), exponents.end(), acceleration.begin());
-        if (!ok) d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; " + d.foundText("dimensions"));
+        if (!ok)
+            d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; " + d.foundText("dimensions"));
     }
     const auto v = d.getNumbers("value", 3);
     return Eigen::Vector3d(v[0], v[1], v[2]);
@@ -66,11 +70,11 @@ Eigen::Vector3d readGravity(const Dictionary& d)
 
 SchemeSettings readSchemes(const Dictionary& d)
 {
-    d.checkKeywords({"kernel", "hByDp", "densityDiffusion", "viscosity", "timeIntegration", "VerletSteps",
-                     "dragIntegration"});
+    std::set<std::string> keywords{"kernel", "hByDp", "timeIntegration", "VerletSteps", "dragIntegration"};
+    keywords.merge(termKeywords<WeaklyCompressibleTerms>()); // densityDiffusion, viscosity, ...
+    d.checkKeywords(keywords);
     SchemeSettings s;
-    const std::string k =
-        d.getWordOrDefault("kernel", {"WendlandC6", "WendlandC2", "cubicSpline"}, "WendlandC6");
+    const std::string k = d.getWordOrDefault("kernel", {"WendlandC6", "WendlandC2", "cubicSpline"}, "WendlandC6");
     s.kernel = k == "WendlandC6"   ? KernelType::wendlandC6
                : k == "WendlandC2" ? KernelType::wendlandC2
                                    : KernelType::cubicSpline;
@@ -154,7 +158,9 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
         // permeability: exactly one of D50 (Kozeny-Carman, eq. 8), k, or hydraulic conductivity K
         const int given = int(z.found("D50")) + int(z.found("k")) + int(z.found("K"));
         if (given != 1)
-            z.fail(z.found("D50") ? "D50" : z.found("k") ? "k" : "K",
+            z.fail(z.found("D50") ? "D50"
+                   : z.found("k") ? "k"
+                                  : "K",
                    "give exactly one of D50 (m), k (intrinsic permeability, m2) or K (hydraulic conductivity, m/s)");
         if (z.found("D50"))
         {
@@ -186,8 +192,10 @@ CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
     CaseSettings s;
     s.constants = readTransportProperties(Dictionary::readFile(caseDir / "constant/transportProperties"));
     s.g = readGravity(Dictionary::readFile(caseDir / "constant/g"));
-    const Dictionary schemes = Dictionary::readFile(caseDir / "system/sphSchemes");
+    const auto dictionary = std::make_shared<const Dictionary>(Dictionary::readFile(caseDir / "system/sphSchemes"));
+    const Dictionary& schemes = *dictionary;
     s.schemes = readSchemes(schemes);
+    s.schemes.dictionary = dictionary;
     const auto porous = caseDir / "constant/porousProperties";
     if (std::filesystem::exists(porous))
         s.zones = readPorousProperties(Dictionary::readFile(porous), s.constants, s.g.norm());

@@ -20,11 +20,11 @@ namespace seep {
 struct SoilZone
 {
     std::string name;
-    std::string law = "Ergun";    // the drag law's type (dragLaws/DragLawTable.H)
-    double porosity = 0.5;        // n = 1 - soil volume fraction
-    double partialDensity = 0.0;  // soil mass per mixture volume [kg/m^3] (for the particle mass)
-    double permeability = 0.0;    // k [m^2], from D50 by eq. (8), or given as k or K
-    DragCoefficients drag;        // mu/k and beta (zero for Darcy)
+    std::string law = "Ergun";   // the drag law's type (dragLaws/DragLawTable.H)
+    double porosity = 0.5;       // n = 1 - soil volume fraction
+    double partialDensity = 0.0; // soil mass per mixture volume [kg/m^3] (for the particle mass)
+    double permeability = 0.0;   // k [m^2], from D50 by eq. (8), or given as k or K
+    DragCoefficients drag;       // mu/k and beta (zero for Darcy)
 };
 
 struct CaseSettings

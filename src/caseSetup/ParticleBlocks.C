@@ -50,10 +50,7 @@ void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box
 
 } // namespace
 
-std::unique_ptr<BlockType> makeBlockType(const Dictionary& b)
-{
-    return BlockTypeTable::select(b, "type")();
-}
+std::unique_ptr<BlockType> makeBlockType(const Dictionary& b) { return BlockTypeTable::select(b, "type")(); }
 
 std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& settings)
 {
@@ -82,8 +79,7 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
     return pb;
 }
 
-ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings,
-                                const std::filesystem::path& caseDir)
+ParticleTable generateParticles(const Dictionary& d, const CaseSettings& settings, const std::filesystem::path& caseDir)
 {
     ParticleTable t;
     for (const auto& z : settings.zones) t.zoneNames.push_back(z.name);

@@ -85,9 +85,16 @@ ParticleTable readParticleTable(const fs::path& dir)
     }
     const std::size_t n = t.positions.size();
     const std::pair<const char*, std::size_t> sizes[] = {
-        {"U", t.U.size()}, {"p", t.p.size()}, {"rho", t.rho.size()}, {"mass", t.mass.size()},
-        {"porosity", t.porosity.size()}, {"type", t.type.size()}, {"id", t.id.size()}, {"zone", t.zone.size()},
-        {"U_0", t.U0.empty() ? n : t.U0.size()}, {"rho_0", t.rho0.empty() ? n : t.rho0.size()},
+        {"U", t.U.size()},
+        {"p", t.p.size()},
+        {"rho", t.rho.size()},
+        {"mass", t.mass.size()},
+        {"porosity", t.porosity.size()},
+        {"type", t.type.size()},
+        {"id", t.id.size()},
+        {"zone", t.zone.size()},
+        {"U_0", t.U0.empty() ? n : t.U0.size()},
+        {"rho_0", t.rho0.empty() ? n : t.rho0.size()},
         {"drhodtDiffusion_0", t.diffusion0.empty() ? n : t.diffusion0.size()}};
     for (const auto& [name, size] : sizes)
         if (size != n)
@@ -99,12 +106,13 @@ ParticleTable readParticleTable(const fs::path& dir)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (t.type[i] < 0 || t.type[i] > 4)
-            throw InputError((dir / "type").string(), 0, "particle " + std::to_string(i) + " has unknown type " +
-                                                             std::to_string(t.type[i]) + " (0..4)");
+            throw InputError((dir / "type").string(), 0,
+                             "particle " + std::to_string(i) + " has unknown type " + std::to_string(t.type[i]) +
+                                 " (0..4)");
         if (t.type[i] == 2 && (t.zone[i] < 0 || t.zone[i] >= long(t.zoneNames.size())))
-            throw InputError((dir / "zone").string(), 0, "soil particle " + std::to_string(i) +
-                                                             " names zone " + std::to_string(t.zone[i]) +
-                                                             ", not one of soilZones");
+            throw InputError((dir / "zone").string(), 0,
+                             "soil particle " + std::to_string(i) + " names zone " + std::to_string(t.zone[i]) +
+                                 ", not one of soilZones");
     }
     return t;
 }

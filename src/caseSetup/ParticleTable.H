@@ -24,8 +24,8 @@ struct ParticleTable
     std::vector<double> rho0, diffusion0;
 
     std::size_t size() const { return positions.size(); }
-    void add(const Vector3& x, const Vector3& u, double pi, double rhoi, double mi, double phi,
-             long t, long idi, long z)
+    void add(const Vector3& x, const Vector3& u, double pi, double rhoi, double mi, double phi, long t, long idi,
+             long z)
     {
         positions.push_back(x);
         U.push_back(u);
@@ -65,10 +65,10 @@ struct SolverState
 };
 
 // Writes the fields into `dir` (created), each file atomically.
-void writeParticleFields(const std::filesystem::path& dir, const std::string& timeName,
-                         const ParticleColumns& c, int precision);
-void writeParticleTable(const std::filesystem::path& dir, const std::string& timeName,
-                        const ParticleTable& t, int precision);
+void writeParticleFields(const std::filesystem::path& dir, const std::string& timeName, const ParticleColumns& c,
+                         int precision);
+void writeParticleTable(const std::filesystem::path& dir, const std::string& timeName, const ParticleTable& t,
+                        int precision);
 ParticleTable readParticleTable(const std::filesystem::path& dir);
 
 void writeSolverState(const std::filesystem::path& dir, const std::string& timeName, const SolverState& s);

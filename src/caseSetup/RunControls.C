@@ -4,11 +4,12 @@ namespace seep {
 
 RunControls readRunControls(const Dictionary& d)
 {
-    d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
-                     "writeControl", "writeInterval", "purgeWrite", "writeFormat", "writePrecision",
-                     "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable",
-                     "adjustTimeStep", "maxCo", "maxForceCo", "maxViscousCo", "maxDragCo",
-                     "maxDeltaT", "logInterval", "writeVTK", "functions", "steadyState"});
+    d.checkKeywords(
+        {"application",  "startFrom",     "startTime",         "stopAt",         "endTime",        "deltaT",
+         "writeControl", "writeInterval", "purgeWrite",        "writeFormat",    "writePrecision", "writeCompression",
+         "timeFormat",   "timePrecision", "runTimeModifiable", "adjustTimeStep", "maxCo",          "maxForceCo",
+         "maxViscousCo", "maxDragCo",     "maxDeltaT",         "logInterval",    "writeVTK",       "functions",
+         "steadyState"});
     // OpenFOAM's scripts read it (getApplication): one of the suite's applications
     d.getWordOrDefault("application", {"seepSphFoam", "seepPotentialFoam", "blockParticles"}, "seepSphFoam");
     RunControls c;
@@ -56,8 +57,7 @@ RunControls readRunControls(const Dictionary& d)
     if (c.writePrecision < 6 || c.writePrecision > 17)
         d.fail("writePrecision", "writePrecision must be between 6 and 17");
     c.timePrecision = d.getOrDefault<int>("timePrecision", 6);
-    if (c.timePrecision < 1 || c.timePrecision > 17)
-        d.fail("timePrecision", "timePrecision must be between 1 and 17");
+    if (c.timePrecision < 1 || c.timePrecision > 17) d.fail("timePrecision", "timePrecision must be between 1 and 17");
     c.purgeWrite = d.getOrDefault<int>("purgeWrite", 0);
     if (c.purgeWrite < 0) d.fail("purgeWrite", "purgeWrite must be 0 or positive");
     d.getOrDefault<bool>("runTimeModifiable", false);

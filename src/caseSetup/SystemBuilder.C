@@ -30,9 +30,8 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     std::vector<Kind> kinds(n);
     for (std::size_t i = 0; i < n; ++i) kinds[i] = Kind(t.type[i]);
     release(t.type);
-    const auto fluidCount = std::size_t(std::count_if(kinds.begin(), kinds.end(), [](Kind k) {
-        return k == Kind::fluid || k == Kind::inlet || k == Kind::outlet;
-    }));
+    const auto fluidCount = std::size_t(std::count_if(
+        kinds.begin(), kinds.end(), [](Kind k) { return k == Kind::fluid || k == Kind::inlet || k == Kind::outlet; }));
     // room for a tenth more water from the buffers (capacity costs no memory until it is used)
     const std::size_t capacity = std::size_t(fluidCount * 1.1) + 16;
     auto& f = sys.fluid;
@@ -48,7 +47,8 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
             const SoilZone* z = settings.zone(zoneName);
             if (!z)
                 throw InputError(tableDir + "/soilZones", 0,
-                                 "soil zone '" + zoneName + "' of the particles is not defined in constant/porousProperties");
+                                 "soil zone '" + zoneName +
+                                     "' of the particles is not defined in constant/porousProperties");
             zoneOf.push_back(z);
         }
     release(t.zone);
@@ -154,54 +154,76 @@ ParticleColumns columnsOf(const System<2>& sys, const std::vector<std::string>& 
     c.size = nf + nw + s.size();
     c.zoneNames = zoneNames;
     c.position = [&, row, vector3](std::size_t r) {
-        return row(r, [&](std::size_t i) { return vector3(f.x[i]); }, [&](std::size_t i) { return vector3(w.x[i]); },
-                   [&](std::size_t i) { return vector3(s.x[i]); });
+        return row(
+            r, [&](std::size_t i) { return vector3(f.x[i]); }, [&](std::size_t i) { return vector3(w.x[i]); },
+            [&](std::size_t i) { return vector3(s.x[i]); });
     };
     c.U = [&, row, vector3](std::size_t r) {
-        return row(r, [&](std::size_t i) { return vector3(f.v[i]); }, [](std::size_t) { return Vector3{0, 0, 0}; },
-                   [](std::size_t) { return Vector3{0, 0, 0}; });
+        return row(
+            r, [&](std::size_t i) { return vector3(f.v[i]); },
+            [](std::size_t) {
+                return Vector3{0, 0, 0};
+            },
+            [](std::size_t) {
+                return Vector3{0, 0, 0};
+            });
     };
     c.p = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return f.p[i]; }, [&](std::size_t i) { return w.p[i]; },
-                   [](std::size_t) { return 0.0; });
+        return row(
+            r, [&](std::size_t i) { return f.p[i]; }, [&](std::size_t i) { return w.p[i]; },
+            [](std::size_t) { return 0.0; });
     };
     c.rho = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return f.rho[i]; }, [&](std::size_t i) { return w.rho[i]; },
-                   [&](std::size_t i) { return s.mass[i] / s.volume[i]; });
+        return row(
+            r, [&](std::size_t i) { return f.rho[i]; }, [&](std::size_t i) { return w.rho[i]; },
+            [&](std::size_t i) { return s.mass[i] / s.volume[i]; });
     };
     c.mass = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return f.mass[i]; }, [&](std::size_t i) { return w.mass[i]; },
-                   [&](std::size_t i) { return s.mass[i]; });
+        return row(
+            r, [&](std::size_t i) { return f.mass[i]; }, [&](std::size_t i) { return w.mass[i]; },
+            [&](std::size_t i) { return s.mass[i]; });
     };
     c.porosity = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return f.use().soil ? f.porosity[i] : 1.0; },
-                   [](std::size_t) { return 0.0; }, [&](std::size_t i) { return s.porosity[i]; });
+        return row(
+            r, [&](std::size_t i) { return f.use().soil ? f.porosity[i] : 1.0; }, [](std::size_t) { return 0.0; },
+            [&](std::size_t i) { return s.porosity[i]; });
     };
     c.type = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return long(f.kind[i]); }, [](std::size_t) { return long(Kind::wall); },
-                   [](std::size_t) { return long(Kind::soil); });
+        return row(
+            r, [&](std::size_t i) { return long(f.kind[i]); }, [](std::size_t) { return long(Kind::wall); },
+            [](std::size_t) { return long(Kind::soil); });
     };
     c.id = [&, row](std::size_t r) {
-        return row(r, [&](std::size_t i) { return f.id[i]; }, [&](std::size_t i) { return w.id[i]; },
-                   [&](std::size_t i) { return s.id[i]; });
+        return row(
+            r, [&](std::size_t i) { return f.id[i]; }, [&](std::size_t i) { return w.id[i]; },
+            [&](std::size_t i) { return s.id[i]; });
     };
     c.zone = [&, row](std::size_t r) {
-        return row(r, [](std::size_t) { return -1L; }, [](std::size_t) { return -1L; },
-                   [&](std::size_t i) { return long(s.zone[i]); });
+        return row(
+            r, [](std::size_t) { return -1L; }, [](std::size_t) { return -1L; },
+            [&](std::size_t i) { return long(s.zone[i]); });
     };
     if (f.use().lagged) // the Verlet scheme's step before, for an exact resume (zero off the water)
     {
         c.U0 = [&, row, vector3](std::size_t r) {
-            return row(r, [&](std::size_t i) { return vector3(f.v0[i]); }, [](std::size_t) { return Vector3{0, 0, 0}; },
-                       [](std::size_t) { return Vector3{0, 0, 0}; });
+            return row(
+                r, [&](std::size_t i) { return vector3(f.v0[i]); },
+                [](std::size_t) {
+                    return Vector3{0, 0, 0};
+                },
+                [](std::size_t) {
+                    return Vector3{0, 0, 0};
+                });
         };
         c.rho0 = [&, row](std::size_t r) {
-            return row(r, [&](std::size_t i) { return f.rho0[i]; }, [](std::size_t) { return 0.0; },
-                       [](std::size_t) { return 0.0; });
+            return row(
+                r, [&](std::size_t i) { return f.rho0[i]; }, [](std::size_t) { return 0.0; },
+                [](std::size_t) { return 0.0; });
         };
         c.diffusion0 = [&, row](std::size_t r) {
-            return row(r, [&](std::size_t i) { return double(f.diffusion0[i]); }, [](std::size_t) { return 0.0; },
-                       [](std::size_t) { return 0.0; });
+            return row(
+                r, [&](std::size_t i) { return double(f.diffusion0[i]); }, [](std::size_t) { return 0.0; },
+                [](std::size_t) { return 0.0; });
         };
     }
     return c;

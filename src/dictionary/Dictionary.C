@@ -29,8 +29,7 @@ std::string located(const std::string& file, int line, const std::string& messag
 
 InputError::InputError(const std::string& file, int line, const std::string& message)
     : std::runtime_error(located(file, line, message)), file_(file), line_(line), message_(message)
-{
-}
+{}
 
 namespace {
 
@@ -63,7 +62,8 @@ bool isNumber(std::string_view s)
     bool fractionPart = false;
     if (i < s.size() && s[i] == '.') fractionPart = skipDigits(s, ++i);
     if (!integerPart && !fractionPart) return false;
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E'))
+    {
         skipSign(s, ++i);
         if (!skipDigits(s, i)) return false;
     }
@@ -96,15 +96,9 @@ bool isPunct(const Token* token, char c)
     return token && token->type == Token::Type::punctuation && token->text[0] == c;
 }
 
-bool isMacro(const Token& token)
-{
-    return token.type == Token::Type::word && token.text[0] == '$';
-}
+bool isMacro(const Token& token) { return token.type == Token::Type::word && token.text[0] == '$'; }
 
-bool isDirective(const Token& token)
-{
-    return token.type == Token::Type::word && token.text[0] == '#';
-}
+bool isDirective(const Token& token) { return token.type == Token::Type::word && token.text[0] == '#'; }
 
 bool isName(const Token* token)
 {
@@ -125,7 +119,8 @@ std::string shown(const std::vector<Token>& tokens, std::size_t begin = 0, std::
 {
     end = std::min(end, tokens.size());
     std::string text;
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
         if (i > begin && !isPunct(&tokens[i - 1], '(') && !isPunct(&tokens[i], ')')) text += ' ';
         text += shown(tokens[i]);
     }
@@ -167,8 +162,7 @@ std::string joined(const std::set<std::string>& words)
 // ---------------------------------------------------------------------------------------------
 // Reading files
 
-std::string readText(const fs::path& path, const std::string& errorFile, int errorLine,
-                     const std::string& subject)
+std::string readText(const fs::path& path, const std::string& errorFile, int errorLine, const std::string& subject)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(errorFile, errorLine, subject + ": it does not exist");
@@ -199,10 +193,8 @@ fs::path canonicalPath(const fs::path& path)
 class Lexer
 {
 public:
-    Lexer(const std::string& text, const std::string& file, int firstLine)
-        : text_(text), file_(file), line_(firstLine)
-    {
-    }
+    Lexer(const std::string& text, const std::string& file, int firstLine) : text_(text), file_(file), line_(firstLine)
+    {}
 
     std::vector<Token> tokens()
     {
@@ -229,14 +221,22 @@ private:
     // Returns false at the end of the text.
     bool skipBlanksAndComments()
     {
-        while (!atEnd()) {
-            if (std::isspace(static_cast<unsigned char>(at()))) {
+        while (!atEnd())
+        {
+            if (std::isspace(static_cast<unsigned char>(at())))
+            {
                 advance();
-            } else if (at() == '/' && at(1) == '/') {
+            }
+            else if (at() == '/' && at(1) == '/')
+            {
                 while (!atEnd() && at() != '\n') advance();
-            } else if (at() == '/' && at(1) == '*') {
+            }
+            else if (at() == '/' && at(1) == '*')
+            {
                 skipBlockComment();
-            } else {
+            }
+            else
+            {
                 return true;
             }
         }
@@ -248,8 +248,10 @@ private:
         const int startLine = line_;
         advance();
         advance();
-        while (!atEnd()) {
-            if (at() == '*' && at(1) == '/') {
+        while (!atEnd())
+        {
+            if (at() == '*' && at(1) == '/')
+            {
                 advance();
                 advance();
                 return;
@@ -262,7 +264,8 @@ private:
     Token next()
     {
         const char c = at();
-        if (std::string_view("(){};[]").find(c) != std::string_view::npos) {
+        if (std::string_view("(){};[]").find(c) != std::string_view::npos)
+        {
             Token token = punctuation(c, {file_, line_});
             advance();
             return token;
@@ -277,8 +280,10 @@ private:
         const int startLine = line_;
         advance();
         std::string text;
-        while (!atEnd()) {
-            if (at() == '"') {
+        while (!atEnd())
+        {
+            if (at() == '"')
+            {
                 advance();
                 return Token{Token::Type::string, text, {file_, startLine}, {}};
             }
@@ -315,9 +320,9 @@ class DictionaryParser
 public:
     struct Context
     {
-        std::vector<const Dictionary*> scopes; // open dictionaries for $macro lookup, outermost first
+        std::vector<const Dictionary*> scopes;                  // open dictionaries for $macro lookup, outermost first
         std::vector<std::pair<fs::path, std::string>> includes; // files being read: canonical, as named
-        std::size_t copiedTokens = 0; // by macros so far, against maxCopiedTokens
+        std::size_t copiedTokens = 0;                           // by macros so far, against maxCopiedTokens
     };
 
     // Limits that keep a faulty file (found by tests/fuzz/dictionaryFuzzer.C) an error instead of a
@@ -328,8 +333,7 @@ public:
 
     DictionaryParser(std::vector<Token> tokens, std::string file, Context& context)
         : tokens_(std::move(tokens)), file_(std::move(file)), context_(context)
-    {
-    }
+    {}
 
     // `enclosing`, if any, is searched for macros after the text itself.
     static Dictionary parseText(const std::string& text, const std::string& fileName, int firstLine,
@@ -346,8 +350,7 @@ public:
         return dict;
     }
 
-    static std::vector<std::pair<std::string, Dictionary>> parseDictList(const Dictionary& owner,
-                                                                         const Entry& entry);
+    static std::vector<std::pair<std::string, Dictionary>> parseDictList(const Dictionary& owner, const Entry& entry);
 
     // A deep copy named `name`, its sub-dictionaries renamed to match.
     static Dictionary renamed(const Dictionary& dict, const std::string& name)
@@ -355,8 +358,10 @@ public:
         Dictionary copy;
         copy.name_ = name;
         copy.where_ = dict.where_;
-        for (Entry entry : dict.entries_) {
-            if (entry.isDict()) entry.dict = std::make_shared<Dictionary>(renamed(*entry.dict, name + "/" + entry.keyword));
+        for (Entry entry : dict.entries_)
+        {
+            if (entry.isDict())
+                entry.dict = std::make_shared<Dictionary>(renamed(*entry.dict, name + "/" + entry.keyword));
             copy.entries_.push_back(std::move(entry));
         }
         return copy;
@@ -383,7 +388,8 @@ private:
 
     void parseBody(Dictionary& dict, End end)
     {
-        if (context_.scopes.size() > maxNesting) { // the file's top level and maxNesting below it
+        if (context_.scopes.size() > maxNesting)
+        { // the file's top level and maxNesting below it
             throw InputError(dict.where_.file, dict.where_.line,
                              "a dictionary nested deeper than " + std::to_string(maxNesting) +
                                  " levels opens here (a missing '}'?)");
@@ -409,21 +415,26 @@ private:
 
 void DictionaryParser::parseEntries(Dictionary& into, End end)
 {
-    for (;;) {
+    for (;;)
+    {
         const Token* token = peek();
-        if (!token) {
-            if (end == End::brace) {
+        if (!token)
+        {
+            if (end == End::brace)
+            {
                 throw InputError(into.where_.file, into.where_.line,
                                  "unclosed '{' of dictionary '" + into.name_ + "' (missing '}')");
             }
             return;
         }
-        if (isPunct(token, '}')) {
+        if (isPunct(token, '}'))
+        {
             if (end == End::file) throw error(*token, "unexpected '}' (no matching '{')");
             take();
             return;
         }
-        if (isPunct(token, ';')) { // tolerated, as after `}`
+        if (isPunct(token, ';'))
+        { // tolerated, as after `}`
             take();
             continue;
         }
@@ -442,15 +453,20 @@ void DictionaryParser::parseEntry(Dictionary& into, bool atFileTop)
     entry.keyword = first.text;
     entry.where = first.where;
     const std::string dictName = into.name_ + "/" + entry.keyword;
-    if (isPunct(peek(), '{')) {
+    if (isPunct(peek(), '{'))
+    {
         entry.dict = std::make_shared<Dictionary>();
         entry.dict->name_ = dictName;
         entry.dict->where_ = take().where;
         parseBody(*entry.dict, End::brace);
         if (atFileTop && entry.keyword == "FoamFile") return; // the header is only checked for syntax
-    } else if (std::shared_ptr<const Dictionary> aliased = dictionaryAlias()) {
+    }
+    else if (std::shared_ptr<const Dictionary> aliased = dictionaryAlias())
+    {
         entry.dict = std::make_shared<Dictionary>(renamed(*aliased, dictName));
-    } else {
+    }
+    else
+    {
         entry.tokens = parseValue(first, into.name_);
     }
     into.add(std::move(entry));
@@ -469,19 +485,23 @@ std::vector<Token> DictionaryParser::parseValue(const Token& keyword, const std:
         return InputError(open.back().file, open.back().line, what + "unclosed '(' (missing ')')");
     };
 
-    for (;;) {
+    for (;;)
+    {
         const Token* token = peek();
-        if (!token) {
+        if (!token)
+        {
             if (!open.empty()) throw unclosed();
             throw missingSemicolon("at end of file");
         }
-        if (isPunct(token, ';') || isPunct(token, '}')) {
+        if (isPunct(token, ';') || isPunct(token, '}'))
+        {
             if (!open.empty()) throw unclosed();
             if (isPunct(token, '}')) throw missingSemicolon("after its value, before '}'");
             take();
             return value;
         }
-        if (isPunct(token, '{')) {
+        if (isPunct(token, '{'))
+        {
             if (open.empty()) throw missingSemicolon("after its value, before '{'");
             Dictionary element;
             element.name_ = dictName + "/" + keyword.text;
@@ -491,20 +511,29 @@ std::vector<Token> DictionaryParser::parseValue(const Token& keyword, const std:
             continue;
         }
         take();
-        if (isPunct(token, '(')) {
+        if (isPunct(token, '('))
+        {
             open.push_back(token->where);
-        } else if (isPunct(token, ')')) {
+        }
+        else if (isPunct(token, ')'))
+        {
             if (open.empty()) throw error(*token, what + "unexpected ')' (no matching '(')");
             open.pop_back();
-        } else if (isMacro(*token)) {
+        }
+        else if (isMacro(*token))
+        {
             const Entry& macro = resolve(*token);
             chargeCopy(*token, macro.isDict() ? tokenCount(*macro.dict) : macro.tokens.size());
             const std::size_t first = value.size();
-            if (macro.isDict()) appendTokens(*macro.dict, value);
-            else value.insert(value.end(), macro.tokens.begin(), macro.tokens.end());
+            if (macro.isDict())
+                appendTokens(*macro.dict, value);
+            else
+                value.insert(value.end(), macro.tokens.begin(), macro.tokens.end());
             for (std::size_t k = first; k < value.size(); ++k) value[k].macro = token->text;
             continue;
-        } else if (isDirective(*token)) {
+        }
+        else if (isDirective(*token))
+        {
             if (token->text == "#include") throw error(*token, "#include is only allowed where an entry may start");
             throw error(*token, "unknown directive '" + token->text + "'");
         }
@@ -527,11 +556,13 @@ std::shared_ptr<const Dictionary> DictionaryParser::dictionaryAlias()
 
 void DictionaryParser::directive(const Token& token, Dictionary& into)
 {
-    if (token.text != "#include") {
+    if (token.text != "#include")
+    {
         throw error(token, "unknown directive '" + token.text + "' (only #include is supported)");
     }
     const Token* name = peek();
-    if (!name || name->type != Token::Type::string) {
+    if (!name || name->type != Token::Type::string)
+    {
         throw error(token, "#include must be followed by a quoted file name");
     }
     include(token, take().text, into);
@@ -543,13 +574,14 @@ void DictionaryParser::include(const Token& directive, const std::string& name, 
     const std::string pathName = path.string();
     const fs::path canonical = canonicalPath(path);
     const auto isOpen = [&](const auto& open) { return open.first == canonical; };
-    if (std::any_of(context_.includes.begin(), context_.includes.end(), isOpen)) {
+    if (std::any_of(context_.includes.begin(), context_.includes.end(), isOpen))
+    {
         std::string chain;
         for (const auto& open : context_.includes) chain += open.second + " -> ";
         throw error(directive, "#include cycle: " + chain + pathName);
     }
-    const std::string text = readText(path, directive.where.file, directive.where.line,
-                                      "cannot read included file '" + pathName + "'");
+    const std::string text =
+        readText(path, directive.where.file, directive.where.line, "cannot read included file '" + pathName + "'");
     context_.includes.emplace_back(canonical, pathName);
     DictionaryParser(Lexer(text, pathName, 1).tokens(), pathName, context_).parseEntries(into, End::file);
     context_.includes.pop_back();
@@ -560,12 +592,15 @@ void DictionaryParser::merge(const Token& macro, Dictionary& into)
 {
     // Held by pointer: adding to `into` may move the entry that owns it.
     const std::shared_ptr<const Dictionary> source = resolve(macro).dict;
-    if (!source) {
+    if (!source)
+    {
         throw error(macro, "macro '" + macro.text + "' standing as an entry must name a dictionary");
     }
     chargeCopy(macro, tokenCount(*source));
-    for (Entry entry : source->entries_) {
-        if (entry.isDict()) entry.dict = std::make_shared<Dictionary>(renamed(*entry.dict, into.name_ + "/" + entry.keyword));
+    for (Entry entry : source->entries_)
+    {
+        if (entry.isDict())
+            entry.dict = std::make_shared<Dictionary>(renamed(*entry.dict, into.name_ + "/" + entry.keyword));
         into.add(std::move(entry));
     }
 }
@@ -580,12 +615,16 @@ const Entry& DictionaryParser::resolve(const Token& macro) const
 
     const Entry* found = nullptr;
     const auto& scopes = context_.scopes;
-    if (fromTop) {
+    if (fromTop)
+    {
         if (!scopes.empty()) found = findScoped(*scopes.front(), path);
-    } else {
+    }
+    else
+    {
         for (auto scope = scopes.rbegin(); scope != scopes.rend() && !found; ++scope) found = findScoped(**scope, path);
     }
-    if (!found) {
+    if (!found)
+    {
         std::set<std::string> defined;
         for (const Dictionary* scope : scopes)
             for (const Entry& e : scope->entries_) defined.insert(e.keyword);
@@ -606,7 +645,8 @@ const Entry& DictionaryParser::resolve(const Token& macro) const
 const Entry* DictionaryParser::findScoped(const Dictionary& dict, const std::string& path)
 {
     if (const Entry* entry = dict.lookup(path)) return entry;
-    for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', dot + 1)) {
+    for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', dot + 1))
+    {
         const Entry* head = dict.lookup(path.substr(0, dot));
         if (!head || !head->isDict()) continue;
         if (const Entry* entry = findScoped(*head->dict, path.substr(dot + 1))) return entry;
@@ -617,11 +657,15 @@ const Entry* DictionaryParser::findScoped(const Dictionary& dict, const std::str
 void DictionaryParser::appendTokens(const Dictionary& dict, std::vector<Token>& out)
 {
     out.push_back(punctuation('{', dict.where_));
-    for (const Entry& entry : dict.entries_) {
+    for (const Entry& entry : dict.entries_)
+    {
         out.push_back(Token{Token::Type::word, entry.keyword, entry.where, {}});
-        if (entry.isDict()) {
+        if (entry.isDict())
+        {
             appendTokens(*entry.dict, out);
-        } else {
+        }
+        else
+        {
             out.insert(out.end(), entry.tokens.begin(), entry.tokens.end());
             out.push_back(punctuation(';', entry.where));
         }
@@ -632,16 +676,19 @@ void DictionaryParser::appendTokens(const Dictionary& dict, std::vector<Token>& 
 std::size_t DictionaryParser::tokenCount(const Dictionary& dict)
 {
     std::size_t count = 2;
-    for (const Entry& entry : dict.entries_) count += 1 + (entry.isDict() ? tokenCount(*entry.dict) : entry.tokens.size() + 1);
+    for (const Entry& entry : dict.entries_)
+        count += 1 + (entry.isDict() ? tokenCount(*entry.dict) : entry.tokens.size() + 1);
     return count;
 }
 
 void DictionaryParser::chargeCopy(const Token& macro, std::size_t tokens)
 {
     context_.copiedTokens += tokens;
-    if (context_.copiedTokens > maxCopiedTokens) {
+    if (context_.copiedTokens > maxCopiedTokens)
+    {
         throw error(macro, "macro '" + macro.text + "': macros in this file expand to more than " +
-                               std::to_string(maxCopiedTokens) + " tokens (a macro that copies itself, doubled "
+                               std::to_string(maxCopiedTokens) +
+                               " tokens (a macro that copies itself, doubled "
                                "at each level?)");
     }
 }
@@ -649,20 +696,24 @@ void DictionaryParser::chargeCopy(const Token& macro, std::size_t tokens)
 std::vector<std::pair<std::string, Dictionary>> DictionaryParser::parseDictList(const Dictionary& owner,
                                                                                 const Entry& entry)
 {
-    const std::string expected = "keyword '" + entry.keyword + "': expected a list of dictionaries "
+    const std::string expected = "keyword '" + entry.keyword +
+                                 "': expected a list of dictionaries "
                                  "( name { ... } ... ), ";
-    if (entry.isDict() || !isPunct(entry.tokens.empty() ? nullptr : &entry.tokens.front(), '(')) {
+    if (entry.isDict() || !isPunct(entry.tokens.empty() ? nullptr : &entry.tokens.front(), '('))
+    {
         throw InputError(entry.where.file, entry.where.line, expected + foundValue(entry));
     }
     Context context;
     DictionaryParser parser(entry.tokens, entry.where.file, context);
     parser.take();
     std::vector<std::pair<std::string, Dictionary>> list;
-    while (!isPunct(parser.peek(), ')')) {
+    while (!isPunct(parser.peek(), ')'))
+    {
         std::string name;
         if (isName(parser.peek()) && isPunct(parser.peek(1), '{')) name = parser.take().text;
         const Token* brace = parser.peek();
-        if (!isPunct(brace, '{')) {
+        if (!isPunct(brace, '{'))
+        {
             const Token& at = brace ? *brace : entry.tokens.back();
             throw error(at, expected + "found '" + shown(at) + "' in the list");
         }
@@ -693,7 +744,8 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& fileNam
 
 const Entry* Dictionary::lookup(const std::string& keyword) const
 {
-    for (const Entry& entry : entries_) {
+    for (const Entry& entry : entries_)
+    {
         if (entry.keyword == keyword) return &entry;
     }
     return nullptr;
@@ -701,8 +753,10 @@ const Entry* Dictionary::lookup(const std::string& keyword) const
 
 void Dictionary::add(Entry entry)
 {
-    for (Entry& existing : entries_) {
-        if (existing.keyword == entry.keyword) {
+    for (Entry& existing : entries_)
+    {
+        if (existing.keyword == entry.keyword)
+        {
             existing = std::move(entry);
             return;
         }
@@ -710,10 +764,7 @@ void Dictionary::add(Entry entry)
     entries_.push_back(std::move(entry));
 }
 
-bool Dictionary::found(const std::string& keyword) const
-{
-    return lookup(keyword) != nullptr;
-}
+bool Dictionary::found(const std::string& keyword) const { return lookup(keyword) != nullptr; }
 
 bool Dictionary::isDict(const std::string& keyword) const
 {
@@ -726,12 +777,15 @@ const Entry& Dictionary::entry(const std::string& keyword) const
     if (const Entry* entry = lookup(keyword)) return *entry;
     std::string hint;
     std::size_t best = std::max<std::size_t>(1, keyword.size() / 3) + 1; // a third of its letters wrong, or one
-    for (const Entry& e : entries_) // the nearest misspelling of it
-        if (const std::size_t distance = editDistance(e.keyword, keyword); distance < best) {
+    for (const Entry& e : entries_)                                      // the nearest misspelling of it
+        if (const std::size_t distance = editDistance(e.keyword, keyword); distance < best)
+        {
             best = distance;
-            hint = " (is '" + e.keyword + "' on line " + std::to_string(e.where.line) + " meant to be '" + keyword + "'?)";
+            hint =
+                " (is '" + e.keyword + "' on line " + std::to_string(e.where.line) + " meant to be '" + keyword + "'?)";
         }
-    throw InputError(where_.file, where_.line, "missing keyword '" + keyword + "' in dictionary '" + name_ + "'" + hint);
+    throw InputError(where_.file, where_.line,
+                     "missing keyword '" + keyword + "' in dictionary '" + name_ + "'" + hint);
 }
 
 std::string Dictionary::foundText(const std::string& keyword) const { return foundValue(entry(keyword)); }
@@ -782,11 +836,13 @@ void Dictionary::set(const std::string& keyword, const std::string& valueText)
 {
     // Line 0: messages about values set in code name the file but no line.
     Dictionary parsed = DictionaryParser::parseText(keyword + " " + valueText + ";", where_.file, 0, this);
-    if (parsed.entries_.size() != 1 || parsed.entries_.front().keyword != keyword) {
+    if (parsed.entries_.size() != 1 || parsed.entries_.front().keyword != keyword)
+    {
         throw InputError(where_.file, 0, "cannot set keyword '" + keyword + "' to '" + valueText + "'");
     }
     Entry entry = parsed.entries_.front();
-    if (entry.isDict()) entry.dict = std::make_shared<Dictionary>(DictionaryParser::renamed(*entry.dict, name_ + "/" + keyword));
+    if (entry.isDict())
+        entry.dict = std::make_shared<Dictionary>(DictionaryParser::renamed(*entry.dict, name_ + "/" + keyword));
     add(std::move(entry));
 }
 
@@ -796,9 +852,11 @@ void Dictionary::set(const std::string& keyword, const std::string& valueText)
 namespace {
 
 // How get<T> reads its single token.
-template<class T> struct Value;
+template<class T>
+struct Value;
 
-template<> struct Value<double>
+template<>
+struct Value<double>
 {
     static constexpr const char* expected = "a number";
     static std::optional<double> from(const Token& token, bool& outOfRange)
@@ -808,7 +866,8 @@ template<> struct Value<double>
     }
 };
 
-template<class I> struct IntegerValue
+template<class I>
+struct IntegerValue
 {
     static constexpr const char* expected = "an integer";
     static std::optional<I> from(const Token& token, bool& outOfRange)
@@ -817,10 +876,15 @@ template<class I> struct IntegerValue
         return toNumber<I>(token.text, outOfRange);
     }
 };
-template<> struct Value<int> : IntegerValue<int> {};
-template<> struct Value<long> : IntegerValue<long> {};
+template<>
+struct Value<int> : IntegerValue<int>
+{};
+template<>
+struct Value<long> : IntegerValue<long>
+{};
 
-template<> struct Value<bool>
+template<>
+struct Value<bool>
 {
     static constexpr const char* expected = "a switch (true/false, on/off, yes/no)";
     static std::optional<bool> from(const Token& token, bool&)
@@ -833,7 +897,8 @@ template<> struct Value<bool>
     }
 };
 
-template<> struct Value<std::string>
+template<>
+struct Value<std::string>
 {
     static constexpr const char* expected = "a word or a quoted string";
     static std::optional<std::string> from(const Token& token, bool&)
@@ -846,7 +911,8 @@ template<> struct Value<std::string>
 const Token& singleToken(const Dictionary& dict, const std::string& keyword, const std::string& expected)
 {
     const Entry& entry = dict.entry(keyword);
-    if (entry.isDict() || entry.tokens.size() != 1) dict.fail(keyword, "expected " + expected + ", " + foundValue(entry));
+    if (entry.isDict() || entry.tokens.size() != 1)
+        dict.fail(keyword, "expected " + expected + ", " + foundValue(entry));
     return entry.tokens.front();
 }
 
@@ -862,7 +928,8 @@ std::size_t groupEnd(const std::vector<Token>& tokens, std::size_t begin)
 {
     if (!isPunct(&tokens[begin], '(')) return begin + 1;
     int depth = 0;
-    for (std::size_t i = begin; i < tokens.size(); ++i) {
+    for (std::size_t i = begin; i < tokens.size(); ++i)
+    {
         if (isPunct(&tokens[i], '(')) ++depth;
         if (isPunct(&tokens[i], ')') && --depth == 0) return i + 1;
     }
@@ -874,7 +941,8 @@ std::optional<std::vector<double>> numbersIn(const std::vector<Token>& tokens, s
 {
     if (end < begin + 2 || !isPunct(&tokens[begin], '(') || !isPunct(&tokens[end - 1], ')')) return std::nullopt;
     std::vector<double> numbers;
-    for (std::size_t i = begin + 1; i + 1 < end; ++i) {
+    for (std::size_t i = begin + 1; i + 1 < end; ++i)
+    {
         bool outOfRange = false;
         const std::optional<double> number = Value<double>::from(tokens[i], outOfRange);
         if (!number) return std::nullopt;
@@ -893,7 +961,8 @@ std::optional<long> sizePrefix(const std::vector<Token>& tokens)
 
 void checkSize(const Dictionary& dict, const std::string& keyword, std::optional<long> declared, std::size_t actual)
 {
-    if (declared && *declared != static_cast<long>(actual)) {
+    if (declared && *declared != static_cast<long>(actual))
+    {
         dict.fail(keyword, "the list size " + std::to_string(*declared) + " does not match its " +
                                std::to_string(actual) + " elements");
     }
@@ -906,10 +975,7 @@ std::string vectorPattern(std::size_t n)
     return "(" + std::to_string(n) + " numbers)";
 }
 
-std::string componentCount(std::size_t n)
-{
-    return std::to_string(n) + (n == 1 ? " number" : " numbers");
-}
+std::string componentCount(std::size_t n) { return std::to_string(n) + (n == 1 ? " number" : " numbers"); }
 
 } // namespace
 
@@ -919,8 +985,8 @@ T Dictionary::get(const std::string& keyword) const
     const Token& token = singleToken(*this, keyword, Value<T>::expected);
     bool outOfRange = false;
     if (std::optional<T> value = Value<T>::from(token, outOfRange)) return *value;
-    fail(keyword, std::string(outOfRange ? "out of range for " : "expected ") + Value<T>::expected +
-                      ", found '" + shown(token) + "'" + macroOrigin({token}, entry(keyword).where.file));
+    fail(keyword, std::string(outOfRange ? "out of range for " : "expected ") + Value<T>::expected + ", found '" +
+                      shown(token) + "'" + macroOrigin({token}, entry(keyword).where.file));
 }
 
 template<class T>
@@ -967,13 +1033,16 @@ std::vector<std::vector<double>> Dictionary::getVectorList(const std::string& ke
     const std::vector<Token>& tokens = entry.tokens;
     const std::optional<long> declared = sizePrefix(tokens);
     const std::size_t begin = declared ? 1 : 0;
-    if (begin >= tokens.size() || !isPunct(&tokens[begin], '(') || groupEnd(tokens, begin) != tokens.size()) {
+    if (begin >= tokens.size() || !isPunct(&tokens[begin], '(') || groupEnd(tokens, begin) != tokens.size())
+    {
         fail(keyword, "expected " + expected + ", " + foundValue(entry));
     }
     std::vector<std::vector<double>> vectors;
-    for (std::size_t i = begin + 1; i + 1 < tokens.size(); i = groupEnd(tokens, i)) {
+    for (std::size_t i = begin + 1; i + 1 < tokens.size(); i = groupEnd(tokens, i))
+    {
         const std::optional<std::vector<double>> numbers = numbersIn(tokens, i, groupEnd(tokens, i));
-        if (!numbers || numbers->size() != n) {
+        if (!numbers || numbers->size() != n)
+        {
             throw InputError(tokens[i].where.file, tokens[i].where.line,
                              "keyword '" + keyword + "': element " + std::to_string(vectors.size()) + ": expected " +
                                  componentCount(n) + " " + vectorPattern(n) + ", found '" +
@@ -1008,11 +1077,12 @@ std::string Dictionary::getWordOrDefault(const std::string& keyword, const std::
 
 void Dictionary::checkKeywords(const std::set<std::string>& allowed) const
 {
-    for (const Entry& entry : entries_) {
+    for (const Entry& entry : entries_)
+    {
         if (allowed.count(entry.keyword) || entry.usedAsMacro) continue;
         const std::string nearest = nearestWord(entry.keyword, allowed);
-        const std::string hint = nearest.empty() ? "; valid keywords: " + joined(allowed)
-                                                 : "; did you mean '" + nearest + "'?";
+        const std::string hint =
+            nearest.empty() ? "; valid keywords: " + joined(allowed) : "; did you mean '" + nearest + "'?";
         throw InputError(entry.where.file, entry.where.line, "unknown keyword '" + entry.keyword + "'" + hint);
     }
 }
@@ -1025,9 +1095,11 @@ std::size_t editDistance(const std::string& a, const std::string& b)
 {
     std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
         current[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
             const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
             current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
         }
@@ -1043,9 +1115,11 @@ std::string nearestWord(const std::string& word, const std::set<std::string>& ca
     constexpr std::size_t maxDistance = 3;
     std::string nearest;
     std::size_t best = maxDistance + 1;
-    for (const std::string& candidate : candidates) {
+    for (const std::string& candidate : candidates)
+    {
         const std::size_t distance = editDistance(word, candidate);
-        if (distance < best) {
+        if (distance < best)
+        {
             best = distance;
             nearest = candidate;
         }

@@ -56,8 +56,8 @@ class Entry
 public:
     std::string keyword;
     SourcePosition where;
-    std::vector<Token> tokens;          // empty for a dictionary entry
-    std::shared_ptr<Dictionary> dict;   // non-null for a dictionary entry
+    std::vector<Token> tokens;        // empty for a dictionary entry
+    std::shared_ptr<Dictionary> dict; // non-null for a dictionary entry
     // Set when a `$macro` named this entry: such user parameters (`H1 10;` used as `$H1`)
     // are not unknown keywords to checkKeywords.
     mutable bool usedAsMacro = false;
@@ -84,7 +84,7 @@ public:
 
     bool found(const std::string& keyword) const;
     bool isDict(const std::string& keyword) const;
-    const Entry& entry(const std::string& keyword) const; // InputError if missing
+    const Entry& entry(const std::string& keyword) const;        // InputError if missing
     const Dictionary& subDict(const std::string& keyword) const; // InputError if missing / not a dict
     // "found '<value>'" as the errors say it (with the macro it came from, if any), for callers' messages
     std::string foundText(const std::string& keyword) const;
@@ -94,8 +94,10 @@ public:
     // Typed reads of a single-valued entry `key value;`. Errors (missing, wrong type, extra tokens)
     // name file, line and keyword. Supported T: double, int, long, bool (true/false on/off yes/no),
     // std::string (a word or a quoted string).
-    template<class T> T get(const std::string& keyword) const;
-    template<class T> T getOrDefault(const std::string& keyword, const T& deflt) const;
+    template<class T>
+    T get(const std::string& keyword) const;
+    template<class T>
+    T getOrDefault(const std::string& keyword, const T& deflt) const;
 
     // `key (x y z);` or `key (x y);` -> a vector of exactly n numbers (n = 2 or 3).
     std::vector<double> getNumbers(const std::string& keyword, std::size_t n) const;
@@ -111,8 +113,8 @@ public:
     std::string getWordOrDefault(const std::string& keyword, const std::set<std::string>& allowed,
                                  const std::string& deflt) const;
 
-    // Errors if any keyword here is not in `allowed` (entries used as macros excepted), suggesting the nearest allowed one
-    // (Levenshtein distance <= 3) as "did you mean 'xxx'?".
+    // Errors if any keyword here is not in `allowed` (entries used as macros excepted), suggesting the nearest allowed
+    // one (Levenshtein distance <= 3) as "did you mean 'xxx'?".
     void checkKeywords(const std::set<std::string>& allowed) const;
 
     // An error about this dictionary or one of its entries (for range checks done by callers).

@@ -83,7 +83,7 @@ private:
 
 // Registers `type` (a bare word) in Table with the callable `make` (a lambda or function
 // returning std::unique_ptr<Base>).
-#define SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(Table, type, make)                                                     \
-    namespace {                                                                                                       \
-    const Table::Add SEEP_RTS_CONCAT(addToTable_, __LINE__)(#type, make);                                            \
+#define SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(Table, type, make)                                                        \
+    namespace {                                                                                                        \
+    const Table::Add SEEP_RTS_CONCAT(addToTable_, __LINE__)(#type, make);                                              \
     }

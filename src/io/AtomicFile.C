@@ -35,7 +35,8 @@ void replaceDirectory(const std::filesystem::path& from, const std::filesystem::
     std::filesystem::path aside;
     if (std::filesystem::exists(to))
     {
-        aside = to.parent_path() / ("." + to.filename().string() + ".old" + std::to_string(static_cast<long>(::getpid())));
+        aside =
+            to.parent_path() / ("." + to.filename().string() + ".old" + std::to_string(static_cast<long>(::getpid())));
         std::filesystem::remove_all(aside, ec);
         std::filesystem::rename(to, aside, ec);
         if (ec) throw std::runtime_error("cannot move " + to.string() + " aside: " + ec.message());
@@ -86,10 +87,7 @@ void AtomicFile::write(const void* data, std::size_t bytes)
     if (bytes > 0 && std::fwrite(data, 1, bytes, f_) != bytes) fail("cannot write", errno);
 }
 
-long AtomicFile::position() const
-{
-    return std::ftell(f_);
-}
+long AtomicFile::position() const { return std::ftell(f_); }
 
 void AtomicFile::overwrite(long at, std::string_view bytes)
 {

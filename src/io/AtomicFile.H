@@ -20,9 +20,9 @@ public:
 
     void write(const void* data, std::size_t bytes);
     void write(std::string_view text) { write(text.data(), text.size()); }
-    long position() const;                // bytes written so far (the end: writes append)
+    long position() const;                           // bytes written so far (the end: writes append)
     void overwrite(long at, std::string_view bytes); // patch earlier bytes, then back to the end
-    void commit();                        // close and rename into place
+    void commit();                                   // close and rename into place
 
 private:
     std::filesystem::path file_, tmp_;

@@ -24,17 +24,14 @@ namespace {
 // ------------------------------------------------------------------------------------------
 // Number formatting
 
-int clampPrecision(int precision)
-{
-    return std::clamp(precision, 1, 17);
-}
+int clampPrecision(int precision) { return std::clamp(precision, 1, 17); }
 
 // printf("%.{precision}g") without the locale dependence of printf.
 void appendDouble(std::string& out, double value, int precision)
 {
     char buf[64];
-    const auto res = std::to_chars(buf, buf + sizeof(buf), value, std::chars_format::general,
-                                   clampPrecision(precision));
+    const auto res =
+        std::to_chars(buf, buf + sizeof(buf), value, std::chars_format::general, clampPrecision(precision));
     out.append(buf, res.ptr);
 }
 
@@ -45,8 +42,7 @@ void appendLong(std::string& out, long value)
     out.append(buf, res.ptr);
 }
 
-std::string header(const char* className, const std::string& location,
-                   const std::filesystem::path& file)
+std::string header(const char* className, const std::string& location, const std::filesystem::path& file)
 {
     std::string h;
     h += "// seepSph\n";
@@ -72,9 +68,9 @@ std::string header(const char* className, const std::string& location,
 std::string readWholeFile(const std::filesystem::path& file)
 {
     std::FILE* f = std::fopen(file.c_str(), "rb");
-    if (!f) {
-        throw InputError(file.string(), 0,
-                         std::string("cannot open field file: ") + std::strerror(errno));
+    if (!f)
+    {
+        throw InputError(file.string(), 0, std::string("cannot open field file: ") + std::strerror(errno));
     }
     std::string text;
     char buf[1 << 16];
@@ -90,26 +86,20 @@ std::string readWholeFile(const std::filesystem::path& file)
     return text;
 }
 
-bool isSpace(char c)
-{
-    return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
+bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 // Characters that end a number or a word.
 bool isDelimiter(char c)
 {
-    return isSpace(c) || c == '(' || c == ')' || c == '{' || c == '}' || c == ';' || c == '/' ||
-           c == '"';
+    return isSpace(c) || c == '(' || c == ')' || c == '{' || c == '}' || c == ';' || c == '/' || c == '"';
 }
 
 class Scanner
 {
 public:
     Scanner(const std::string& text, std::string fileName)
-        : begin_(text.data()), p_(begin_), end_(text.data() + text.size()),
-          file_(std::move(fileName))
-    {
-    }
+        : begin_(text.data()), p_(begin_), end_(text.data() + text.size()), file_(std::move(fileName))
+    {}
 
     // At the end of the file the line is that of the last character (not the empty line after
     // a final newline).
@@ -118,10 +108,7 @@ public:
         const bool afterFinalNewline = p_ == end_ && p_ != begin_ && p_[-1] == '\n';
         fail(afterFinalNewline ? line_ - 1 : line_, message);
     }
-    [[noreturn]] void fail(int line, const std::string& message) const
-    {
-        throw InputError(file_, line, message);
-    }
+    [[noreturn]] void fail(int line, const std::string& message) const { throw InputError(file_, line, message); }
 
     int line() const { return line_; }
     bool atEnd() const { return p_ == end_; }
@@ -131,29 +118,41 @@ public:
     // Skips white space and // and /* */ comments, counting lines.
     void skip()
     {
-        while (p_ != end_) {
+        while (p_ != end_)
+        {
             const char c = *p_;
-            if (c == '\n') {
+            if (c == '\n')
+            {
                 ++line_;
                 ++p_;
-            } else if (isSpace(c)) {
+            }
+            else if (isSpace(c))
+            {
                 ++p_;
-            } else if (c == '/' && p_ + 1 != end_ && p_[1] == '/') {
+            }
+            else if (c == '/' && p_ + 1 != end_ && p_[1] == '/')
+            {
                 p_ += 2;
                 while (p_ != end_ && *p_ != '\n') ++p_;
-            } else if (c == '/' && p_ + 1 != end_ && p_[1] == '*') {
+            }
+            else if (c == '/' && p_ + 1 != end_ && p_[1] == '*')
+            {
                 const int startLine = line_;
                 p_ += 2;
-                for (;;) {
+                for (;;)
+                {
                     if (p_ == end_) fail(startLine, "unterminated /* comment");
-                    if (*p_ == '*' && p_ + 1 != end_ && p_[1] == '/') {
+                    if (*p_ == '*' && p_ + 1 != end_ && p_[1] == '/')
+                    {
                         p_ += 2;
                         break;
                     }
                     if (*p_ == '\n') ++line_;
                     ++p_;
                 }
-            } else {
+            }
+            else
+            {
                 return;
             }
         }
@@ -172,7 +171,8 @@ public:
     void expect(char c, const char* what)
     {
         skip();
-        if (p_ == end_ || *p_ != c) {
+        if (p_ == end_ || *p_ != c)
+        {
             fail(std::string("expected '") + c + "' " + what + ", found " + describeNext());
         }
         ++p_;
@@ -181,7 +181,8 @@ public:
     bool tryConsume(char c)
     {
         skip();
-        if (p_ != end_ && *p_ == c) {
+        if (p_ != end_ && *p_ == c)
+        {
             ++p_;
             return true;
         }
@@ -205,7 +206,8 @@ public:
         const int startLine = line_;
         ++p_; // opening quote
         std::string s;
-        while (p_ != end_ && *p_ != '"') {
+        while (p_ != end_ && *p_ != '"')
+        {
             if (*p_ == '\\' && p_ + 1 != end_) ++p_;
             if (*p_ == '\n') ++line_;
             s += *p_++;
@@ -223,11 +225,13 @@ public:
         if (q != end_ && *q == '+') ++q; // from_chars does not take a leading '+'
         double v = 0.0;
         const auto res = std::from_chars(q, end_, v, std::chars_format::general);
-        if (res.ec == std::errc::result_out_of_range) {
+        if (res.ec == std::errc::result_out_of_range)
+        {
             fail("number out of range: " + describeNext());
         }
         if (res.ec != std::errc() || (res.ptr != end_ && !isDelimiter(*res.ptr)) ||
-            (q != start && !(*q == '.' || (*q >= '0' && *q <= '9')))) {
+            (q != start && !(*q == '.' || (*q >= '0' && *q <= '9'))))
+        {
             fail("expected a number, found " + describeNext());
         }
         p_ = res.ptr;
@@ -242,11 +246,12 @@ public:
         if (q != end_ && *q == '+') ++q;
         long v = 0;
         const auto res = std::from_chars(q, end_, v);
-        if (res.ec == std::errc::result_out_of_range) {
+        if (res.ec == std::errc::result_out_of_range)
+        {
             fail("integer out of range: " + describeNext());
         }
-        if (res.ec != std::errc() || (res.ptr != end_ && !isDelimiter(*res.ptr)) ||
-            (q != start && *q == '-')) {
+        if (res.ec != std::errc() || (res.ptr != end_ && !isDelimiter(*res.ptr)) || (q != start && *q == '-'))
+        {
             fail("expected an integer, found " + describeNext());
         }
         p_ = res.ptr;
@@ -277,26 +282,30 @@ void readHeader(Scanner& s, const char* expectedClass)
         int line;
     };
     std::map<std::string, Value> entries;
-    for (;;) {
+    for (;;)
+    {
         s.skip();
         if (s.atEnd()) s.fail("missing '}' at end of the FoamFile header");
         if (s.tryConsume('}')) break;
         const int line = s.line();
-        if (s.peek() == ';' || s.peek() == '(' || s.peek() == ')' || s.peek() == '{' ||
-            s.peek() == '"') {
+        if (s.peek() == ';' || s.peek() == '(' || s.peek() == ')' || s.peek() == '{' || s.peek() == '"')
+        {
             s.fail("expected a keyword in the FoamFile header, found " + s.describeNext());
         }
         const std::string key = s.word();
         std::string value;
-        for (;;) {
+        for (;;)
+        {
             s.skip();
             if (s.atEnd()) s.fail(line, "missing ';' after FoamFile entry '" + key + "'");
             const char c = s.peek();
-            if (c == ';') {
+            if (c == ';')
+            {
                 s.expect(';', "");
                 break;
             }
-            if (c == '{' || c == '}' || c == '(' || c == ')') {
+            if (c == '{' || c == '}' || c == '(' || c == ')')
+            {
                 s.fail("unexpected '" + std::string(1, c) + "' in FoamFile entry '" + key + "'");
             }
             if (!value.empty()) value += ' ';
@@ -305,22 +314,24 @@ void readHeader(Scanner& s, const char* expectedClass)
         entries[key] = Value{value, line};
     }
 
-    if (auto it = entries.find("format"); it != entries.end() && it->second.text != "ascii") {
-        s.fail(it->second.line,
-               "format '" + it->second.text + "' is not supported (only ascii field files)");
+    if (auto it = entries.find("format"); it != entries.end() && it->second.text != "ascii")
+    {
+        s.fail(it->second.line, "format '" + it->second.text + "' is not supported (only ascii field files)");
     }
     const auto it = entries.find("class");
-    if (it == entries.end()) {
-        s.fail(headerLine,
-               std::string("FoamFile header has no class (expected ") + expectedClass + ")");
+    if (it == entries.end())
+    {
+        s.fail(headerLine, std::string("FoamFile header has no class (expected ") + expectedClass + ")");
     }
-    if (it->second.text != expectedClass) {
+    if (it->second.text != expectedClass)
+    {
         s.fail(it->second.line, "wrong class '" + it->second.text + "': expected " + expectedClass);
     }
 }
 
 // Reads `N ( e0 e1 ... )` or the uniform form `N{e}`, then checks that only comments follow.
-template <class T, class ReadElement> std::vector<T> readList(Scanner& s, ReadElement readElement)
+template<class T, class ReadElement>
+std::vector<T> readList(Scanner& s, ReadElement readElement)
 {
     s.skip();
     if (s.atEnd()) s.fail("missing list size after the FoamFile header");
@@ -329,35 +340,41 @@ template <class T, class ReadElement> std::vector<T> readList(Scanner& s, ReadEl
     if (n < 0) s.fail(sizeLine, "negative list size " + std::to_string(n));
 
     std::vector<T> values;
-    if (s.tryConsume('{')) {
+    if (s.tryConsume('{'))
+    {
         const T v = readElement(s);
         s.expect('}', "after the value of a uniform list");
         values.assign(static_cast<std::size_t>(n), v);
-    } else {
+    }
+    else
+    {
         s.expect('(', "after the list size");
         // Each entry takes at least two characters: do not trust a huge size blindly.
         values.reserve(std::min(static_cast<std::size_t>(n), s.remaining() / 2 + 1));
-        for (long i = 0; i < n; ++i) {
+        for (long i = 0; i < n; ++i)
+        {
             s.skip();
-            if (s.atEnd()) {
-                s.fail("missing ')' at end of list: end of file after " + std::to_string(i) +
-                       " of " + std::to_string(n) + " entries");
+            if (s.atEnd())
+            {
+                s.fail("missing ')' at end of list: end of file after " + std::to_string(i) + " of " +
+                       std::to_string(n) + " entries");
             }
-            if (s.peek() == ')') {
-                s.fail("count mismatch: list has " + std::to_string(i) +
-                       " entries but its size (line " + std::to_string(sizeLine) + ") says " +
-                       std::to_string(n));
+            if (s.peek() == ')')
+            {
+                s.fail("count mismatch: list has " + std::to_string(i) + " entries but its size (line " +
+                       std::to_string(sizeLine) + ") says " + std::to_string(n));
             }
             values.push_back(readElement(s));
         }
         s.skip();
-        if (s.atEnd()) {
+        if (s.atEnd())
+        {
             s.fail("missing ')' at end of list of " + std::to_string(n) + " entries");
         }
-        if (s.peek() != ')') {
-            s.fail("count mismatch: list has more than the " + std::to_string(n) +
-                   " entries its size (line " + std::to_string(sizeLine) +
-                   ") says (or a missing ')'), found " + s.describeNext());
+        if (s.peek() != ')')
+        {
+            s.fail("count mismatch: list has more than the " + std::to_string(n) + " entries its size (line " +
+                   std::to_string(sizeLine) + ") says (or a missing ')'), found " + s.describeNext());
         }
         s.expect(')', "");
     }
@@ -366,9 +383,8 @@ template <class T, class ReadElement> std::vector<T> readList(Scanner& s, ReadEl
     return values;
 }
 
-template <class T, class ReadElement>
-std::vector<T> readField(const std::filesystem::path& file, const char* className,
-                         ReadElement readElement)
+template<class T, class ReadElement>
+std::vector<T> readField(const std::filesystem::path& file, const char* className, ReadElement readElement)
 {
     const std::string text = readWholeFile(file);
     Scanner s(text, file.string());
@@ -376,9 +392,9 @@ std::vector<T> readField(const std::filesystem::path& file, const char* classNam
     return readList<T>(s, readElement);
 }
 
-template <class T, class AppendElement>
-void writeField(const std::filesystem::path& file, const char* className, const std::string& location,
-                std::size_t n, const std::function<T(std::size_t)>& value, AppendElement appendElement)
+template<class T, class AppendElement>
+void writeField(const std::filesystem::path& file, const char* className, const std::string& location, std::size_t n,
+                const std::function<T(std::size_t)>& value, AppendElement appendElement)
 {
     constexpr std::size_t flushAt = 1 << 20;
     AtomicFile out(file);
@@ -386,10 +402,12 @@ void writeField(const std::filesystem::path& file, const char* className, const 
     text.reserve(flushAt + 256);
     appendLong(text, static_cast<long>(n));
     text += "\n(\n";
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
+    {
         appendElement(text, value(i));
         text += '\n';
-        if (text.size() >= flushAt) {
+        if (text.size() >= flushAt)
+        {
             out.write(text);
             text.clear();
         }
@@ -413,39 +431,38 @@ void writeScalarField(const std::filesystem::path& file, const std::string& loca
 void writeVectorField(const std::filesystem::path& file, const std::string& location, std::size_t n,
                       const std::function<Vector3(std::size_t)>& value, int precision)
 {
-    writeField<Vector3>(file, "vectorField", location, n, value,
-                        [precision](std::string& out, const Vector3& v) {
-                            out += '(';
-                            appendDouble(out, v[0], precision);
-                            out += ' ';
-                            appendDouble(out, v[1], precision);
-                            out += ' ';
-                            appendDouble(out, v[2], precision);
-                            out += ')';
-                        });
+    writeField<Vector3>(file, "vectorField", location, n, value, [precision](std::string& out, const Vector3& v) {
+        out += '(';
+        appendDouble(out, v[0], precision);
+        out += ' ';
+        appendDouble(out, v[1], precision);
+        out += ' ';
+        appendDouble(out, v[2], precision);
+        out += ')';
+    });
 }
 
 void writeLabelField(const std::filesystem::path& file, const std::string& location, std::size_t n,
                      const std::function<long(std::size_t)>& value)
 {
-    writeField<long>(file, "labelField", location, n, value,
-                     [](std::string& out, long v) { appendLong(out, v); });
+    writeField<long>(file, "labelField", location, n, value, [](std::string& out, long v) { appendLong(out, v); });
 }
 
-void writeScalarField(const std::filesystem::path& file, const std::string& location,
-                      const std::vector<double>& values, int precision)
+void writeScalarField(const std::filesystem::path& file, const std::string& location, const std::vector<double>& values,
+                      int precision)
 {
-    writeScalarField(file, location, values.size(), [&](std::size_t i) { return values[i]; }, precision);
+    writeScalarField(
+        file, location, values.size(), [&](std::size_t i) { return values[i]; }, precision);
 }
 
 void writeVectorField(const std::filesystem::path& file, const std::string& location,
                       const std::vector<Vector3>& values, int precision)
 {
-    writeVectorField(file, location, values.size(), [&](std::size_t i) { return values[i]; }, precision);
+    writeVectorField(
+        file, location, values.size(), [&](std::size_t i) { return values[i]; }, precision);
 }
 
-void writeLabelField(const std::filesystem::path& file, const std::string& location,
-                     const std::vector<long>& values)
+void writeLabelField(const std::filesystem::path& file, const std::string& location, const std::vector<long>& values)
 {
     writeLabelField(file, location, values.size(), [&](std::size_t i) { return values[i]; });
 }
@@ -460,9 +477,11 @@ std::vector<Vector3> readVectorField(const std::filesystem::path& file)
     return readField<Vector3>(file, "vectorField", [](Scanner& s) {
         s.expect('(', "at the start of a vector");
         Vector3 v;
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < 3; ++k)
+        {
             s.skip();
-            if (!s.atEnd() && s.peek() == ')') {
+            if (!s.atEnd() && s.peek() == ')')
+            {
                 s.fail("vector has " + std::to_string(k) + " components, expected 3");
             }
             v[k] = s.number();

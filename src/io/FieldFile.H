@@ -25,12 +25,11 @@ using Vector3 = std::array<double, 3>;
 
 // `precision` significant digits (controlDict writePrecision). Each file is written to a temporary
 // name in the same directory and renamed into place, so a reader never sees half a file.
-void writeScalarField(const std::filesystem::path& file, const std::string& location,
-                      const std::vector<double>& values, int precision);
+void writeScalarField(const std::filesystem::path& file, const std::string& location, const std::vector<double>& values,
+                      int precision);
 void writeVectorField(const std::filesystem::path& file, const std::string& location,
                       const std::vector<Vector3>& values, int precision);
-void writeLabelField(const std::filesystem::path& file, const std::string& location,
-                     const std::vector<long>& values);
+void writeLabelField(const std::filesystem::path& file, const std::string& location, const std::vector<long>& values);
 
 // The same files from `n` values given by value(i), i = 0..n-1, formatted through a small
 // buffer: no copy of the field is made (the solver writes straight from its particle arrays).

@@ -9,13 +9,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <cstdint>
 #include <system_error>
 
 #include <unistd.h>
@@ -28,8 +28,7 @@ void checkColumn(std::set<std::string>& names, const std::string& name, bool has
 {
     if (name.empty()) throw std::invalid_argument("writeVtp: point-data array without a name");
     if (!hasValues) throw std::invalid_argument("writeVtp: array '" + name + "' has no values");
-    if (!names.insert(name).second)
-        throw std::invalid_argument("writeVtp: two point-data arrays named '" + name + "'");
+    if (!names.insert(name).second) throw std::invalid_argument("writeVtp: two point-data arrays named '" + name + "'");
 }
 
 std::string xmlUnescape(const std::string& s)
@@ -37,12 +36,16 @@ std::string xmlUnescape(const std::string& s)
     static const std::pair<const char*, char> entities[] = {
         {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
     std::string out;
-    for (std::size_t i = 0; i < s.size();) {
+    for (std::size_t i = 0; i < s.size();)
+    {
         bool replaced = false;
-        if (s[i] == '&') {
-            for (const auto& [text, c] : entities) {
+        if (s[i] == '&')
+        {
+            for (const auto& [text, c] : entities)
+            {
                 const std::size_t len = std::strlen(text);
-                if (s.compare(i, len, text) == 0) {
+                if (s.compare(i, len, text) == 0)
+                {
                     out += c;
                     i += len;
                     replaced = true;
@@ -60,9 +63,9 @@ long fileIndex(const std::string& fileName, const std::string& base)
 {
     const std::string prefix = base + "_";
     const std::string suffix = ".vtp";
-    if (fileName.size() <= prefix.size() + suffix.size() ||
-        fileName.compare(0, prefix.size(), prefix) != 0 ||
-        fileName.compare(fileName.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    if (fileName.size() <= prefix.size() + suffix.size() || fileName.compare(0, prefix.size(), prefix) != 0 ||
+        fileName.compare(fileName.size() - suffix.size(), suffix.size(), suffix) != 0)
+    {
         return -1;
     }
     const char* first = fileName.data() + prefix.size();
@@ -84,26 +87,23 @@ std::vector<std::pair<double, std::string>> readPvd(const std::filesystem::path&
 
     std::vector<std::pair<double, std::string>> entries;
     const std::string tag = "<DataSet";
-    for (std::size_t pos = text.find(tag); pos != std::string::npos;
-         pos = text.find(tag, pos + tag.size())) {
+    for (std::size_t pos = text.find(tag); pos != std::string::npos; pos = text.find(tag, pos + tag.size()))
+    {
         const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
         const std::size_t close = text.find('>', pos);
-        if (close == std::string::npos)
-            throw InputError(pvd.string(), line, "unterminated <DataSet");
+        if (close == std::string::npos) throw InputError(pvd.string(), line, "unterminated <DataSet");
         const std::string element = text.substr(pos + tag.size(), close - pos - tag.size());
 
         auto attribute = [&](const std::string& name) -> std::string {
             // name="value" or name='value', preceded by white space
-            for (std::size_t at = element.find(name); at != std::string::npos;
-                 at = element.find(name, at + 1)) {
+            for (std::size_t at = element.find(name); at != std::string::npos; at = element.find(name, at + 1))
+            {
                 if (at == 0 || !std::isspace(static_cast<unsigned char>(element[at - 1]))) continue;
                 std::size_t i = at + name.size();
-                while (i < element.size() && std::isspace(static_cast<unsigned char>(element[i])))
-                    ++i;
+                while (i < element.size() && std::isspace(static_cast<unsigned char>(element[i]))) ++i;
                 if (i >= element.size() || element[i] != '=') continue;
                 ++i;
-                while (i < element.size() && std::isspace(static_cast<unsigned char>(element[i])))
-                    ++i;
+                while (i < element.size() && std::isspace(static_cast<unsigned char>(element[i]))) ++i;
                 if (i >= element.size() || (element[i] != '"' && element[i] != '\'')) break;
                 const char quote = element[i];
                 const std::size_t end = element.find(quote, i + 1);
@@ -120,7 +120,8 @@ std::vector<std::pair<double, std::string>> readPvd(const std::filesystem::path&
         const char* last = t.data() + t.size();
         if (first != last && *first == '+') ++first;
         const auto res = std::from_chars(first, last, time);
-        if (res.ec != std::errc() || res.ptr != last) {
+        if (res.ec != std::errc() || res.ptr != last)
+        {
             throw InputError(pvd.string(), line, "bad timestep \"" + t + "\"");
         }
         entries.emplace_back(time, file);
@@ -155,7 +156,8 @@ void writeVtp(const std::filesystem::path& file, const VtkPointData& data)
     x.add("<?xml version=\"1.0\"?>\n"
           "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
           "compressor=\"vtkZLibDataCompressor\">\n  <PolyData>\n"
-          "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) +
+          "    <Piece NumberOfPoints=\"" +
+          std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) +
           "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <PointData>\n");
     const std::string indent(8, ' ');
     for (const auto& [name, v] : data.scalars)
@@ -182,15 +184,18 @@ VtkSeries::VtkSeries(std::filesystem::path directory, std::string baseName, doub
 {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
-    if (ec) {
+    if (ec)
+    {
         throw std::runtime_error("cannot create directory " + dir_.string() + ": " + ec.message());
     }
     if (keepUpTo < 0.0 || !std::filesystem::exists(pvd_)) return;
 
     const double limit = keepUpTo + 1e-12 * std::abs(keepUpTo);
     const auto old = readPvd(pvd_);
-    for (const auto& entry : old) {
-        if (entry.first <= limit) {
+    for (const auto& entry : old)
+    {
+        if (entry.first <= limit)
+        {
             entries_.push_back(entry);
             next_ = std::max(next_, fileIndex(entry.second, base_) + 1);
         }
@@ -210,9 +215,9 @@ void VtkSeries::add(double time, const VtkPointData& data)
     // Keep the series increasing in time: an entry at the same or a later time is replaced
     // (e.g. the start time written again after a restart).
     const double limit = time - 1e-12 * std::abs(time);
-    entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                  [limit](const auto& e) { return e.first >= limit; }),
-                   entries_.end());
+    entries_.erase(
+        std::remove_if(entries_.begin(), entries_.end(), [limit](const auto& e) { return e.first >= limit; }),
+        entries_.end());
     entries_.emplace_back(time, name);
     writePvd();
 }
@@ -222,9 +227,10 @@ void VtkSeries::writePvd() const
     std::string text = "<?xml version=\"1.0\"?>\n"
                        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                        "  <Collection>\n";
-    for (const auto& [time, file] : entries_) {
-        text += "    <DataSet timestep=\"" + exactNumber(time) +
-                "\" group=\"\" part=\"0\" file=\"" + xmlEscape(file) + "\"/>\n";
+    for (const auto& [time, file] : entries_)
+    {
+        text += "    <DataSet timestep=\"" + exactNumber(time) + "\" group=\"\" part=\"0\" file=\"" + xmlEscape(file) +
+                "\"/>\n";
     }
     text += "  </Collection>\n</VTKFile>\n";
     writeFileAtomically(pvd_, text);

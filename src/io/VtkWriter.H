@@ -52,7 +52,7 @@ private:
     std::string base_;
     std::filesystem::path pvd_;
     std::vector<std::pair<double, std::string>> entries_; // time, file name relative to dir_
-    long next_ = 0; // index of the next .vtp file
+    long next_ = 0;                                       // index of the next .vtp file
     void writePvd() const;
 };
 

@@ -152,8 +152,9 @@ VtkXmlContent readVtkXml(const std::filesystem::path& file)
         const auto [end, ec] = std::from_chars(offsetText.data(), offsetText.data() + offsetText.size(), offset);
         if (ec != std::errc() || end != offsetText.data() + offsetText.size())
             throw fail("array '" + name + "' has no valid offset");
-        if (!comps.empty() && (std::from_chars(comps.data(), comps.data() + comps.size(), components).ec != std::errc() ||
-                               components < 1))
+        if (!comps.empty() &&
+            (std::from_chars(comps.data(), comps.data() + comps.size(), components).ec != std::errc() ||
+             components < 1))
             throw fail("array '" + name + "' has a bad NumberOfComponents");
 
         std::size_t p = base + offset;
@@ -214,12 +215,23 @@ std::string xmlEscape(const std::string& s)
     {
         switch (ch)
         {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out += ch;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&apos;";
+            break;
+        default:
+            out += ch;
         }
     }
     return out;

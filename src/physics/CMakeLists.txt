@@ -9,4 +9,4 @@ add_library(seepPhysics INTERFACE)
 target_include_directories(seepPhysics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/terms ${CMAKE_CURRENT_SOURCE_DIR}/rates ${CMAKE_CURRENT_SOURCE_DIR}/walls
     ${CMAKE_CURRENT_SOURCE_DIR}/soil ${CMAKE_CURRENT_SOURCE_DIR}/boundaries ${CMAKE_CURRENT_SOURCE_DIR}/timeIntegration)
-target_link_libraries(seepPhysics INTERFACE seepSph)
+target_link_libraries(seepPhysics INTERFACE seepSph seepDictionary)

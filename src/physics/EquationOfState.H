@@ -30,10 +30,7 @@ struct TaitEquationOfState
         return gamma == 7.0 ? c0 * x * x * x : c0 * std::pow(x, 0.5 * (gamma - 1.0));
     }
     // Density of water at rest at depth (level - y) below a free surface, |g| = gravity.
-    double hydrostaticDensity(double depth, double gravity) const
-    {
-        return density(rho0 * gravity * depth);
-    }
+    double hydrostaticDensity(double depth, double gravity) const { return density(rho0 * gravity * depth); }
 };
 
 } // namespace seep

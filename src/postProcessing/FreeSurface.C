@@ -8,8 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 namespace seep {
 

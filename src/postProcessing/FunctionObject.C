@@ -46,16 +46,18 @@ void SampleExtent::check(const Dictionary& d, const std::string& keyword, const 
     }
 }
 
-std::vector<std::unique_ptr<FunctionObject<2>>>
-makeFunctionObjects(const Dictionary& functions, const std::filesystem::path& caseDir, double startTime,
-                    double defaultInterval, int timePrecision, const System<2>& sys)
+std::vector<std::unique_ptr<FunctionObject<2>>> makeFunctionObjects(const Dictionary& functions,
+                                                                    const std::filesystem::path& caseDir,
+                                                                    double startTime, double defaultInterval,
+                                                                    int timePrecision, const System<2>& sys)
 {
     std::vector<std::unique_ptr<FunctionObject<2>>> out;
     const std::string start = timeName(startTime, timePrecision);
     const SampleExtent extent(sys, 2.0 * sys.h);
     for (const Entry& e : functions.entries())
     {
-        if (!e.isDict()) functions.fail(e.keyword, "each function object is a sub-dictionary: " + e.keyword + " { type ...; }");
+        if (!e.isDict())
+            functions.fail(e.keyword, "each function object is a sub-dictionary: " + e.keyword + " { type ...; }");
         const Dictionary& d = *e.dict;
         const auto& make = FunctionObjectTable::select(d, "type");
         d.getWordOrDefault("writeControl", {"adjustableRunTime", "runTime"}, "adjustableRunTime");

@@ -55,15 +55,15 @@ struct SampleExtent
 template<int D>
 struct FunctionObjectArgs
 {
-    std::string name;                // the entry's keyword in `functions`
-    const Dictionary& dict;          // its sub-dictionary
+    std::string name;       // the entry's keyword in `functions`
+    const Dictionary& dict; // its sub-dictionary
     std::filesystem::path caseDir;
     std::filesystem::path dir;       // postProcessing/<name>
     std::filesystem::path seriesDir; // postProcessing/<name>/<startTime> (OpenFOAM's time series)
     double interval;                 // writeInterval [s]
     double startTime;
-    int timePrecision;               // of time names
-    const System<D>& sys;            // the particles at the start
+    int timePrecision;    // of time names
+    const System<D>& sys; // the particles at the start
     const SampleExtent& extent;
 };
 
@@ -102,8 +102,9 @@ std::unique_ptr<FunctionObject<2>> makeFunctionObject(const FunctionObjectArgs<2
 
 // Builds the function objects listed in `functions`; `startTime` names the postProcessing
 // subdirectory of the time series (OpenFOAM: postProcessing/<name>/<startTime>/).
-std::vector<std::unique_ptr<FunctionObject<2>>>
-makeFunctionObjects(const Dictionary& functions, const std::filesystem::path& caseDir, double startTime,
-                    double defaultInterval, int timePrecision, const System<2>& sys);
+std::vector<std::unique_ptr<FunctionObject<2>>> makeFunctionObjects(const Dictionary& functions,
+                                                                    const std::filesystem::path& caseDir,
+                                                                    double startTime, double defaultInterval,
+                                                                    int timePrecision, const System<2>& sys);
 
 } // namespace seep

@@ -23,8 +23,7 @@ void header(std::ostream& out, const std::vector<Vec<2>>& points)
 } // namespace
 
 template<>
-Probes<2>::Probes(const FunctionObjectArgs<2>& a)
-    : FunctionObject<2>(a), p_(a.seriesDir / "p"), U_(a.seriesDir / "U")
+Probes<2>::Probes(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a), p_(a.seriesDir / "p"), U_(a.seriesDir / "U")
 {
     const Dictionary& d = a.dict;
     d.checkKeywords({"type", "fields", "probeLocations", "writeInterval", "writeControl"});

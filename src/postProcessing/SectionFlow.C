@@ -1,6 +1,5 @@
 #include "SectionFlow.H"
 
-
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -8,7 +7,8 @@
 namespace seep {
 
 template<>
-SectionFlow<2>::SectionFlow(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a), out_(a.seriesDir / "sectionFlow.dat")
+SectionFlow<2>::SectionFlow(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), out_(a.seriesDir / "sectionFlow.dat")
 {
     const Dictionary& d = a.dict;
     d.checkKeywords({"type", "writeInterval", "writeControl", "sections"});

@@ -19,8 +19,8 @@ struct WendlandC6
     static constexpr const char* name = "WendlandC6";
     double h, invH, alpha, alphaF; // alphaF = alpha / h^2
     explicit WendlandC6(double h_)
-        : h(h_), invH(1.0 / h_),
-          alpha(D == 2 ? 78.0 / (28.0 * pi * h * h) : 1365.0 / (512.0 * pi * h * h * h)), alphaF(alpha / (h * h))
+        : h(h_), invH(1.0 / h_), alpha(D == 2 ? 78.0 / (28.0 * pi * h * h) : 1365.0 / (512.0 * pi * h * h * h)),
+          alphaF(alpha / (h * h))
     {}
     double support() const { return 2.0 * h; }
     double W(double r) const

@@ -144,9 +144,19 @@ private:
     void forEachArray(Fn&& fn)
     {
         const Vec<D> zero = Vec<D>::Zero();
-        fn(x, zero); fn(v, zero); fn(rho, 0.0); fn(p, 0.0); fn(mass, 0.0); fn(kind, Kind::fluid);
-        fn(id, 0L); fn(dvdt, VecF<D>::Zero().eval()); fn(drhodt, 0.0f); fn(isolated, char(0)); fn(x0, zero);
-        fn(v0, zero); fn(rho0, 0.0);
+        fn(x, zero);
+        fn(v, zero);
+        fn(rho, 0.0);
+        fn(p, 0.0);
+        fn(mass, 0.0);
+        fn(kind, Kind::fluid);
+        fn(id, 0L);
+        fn(dvdt, VecF<D>::Zero().eval());
+        fn(drhodt, 0.0f);
+        fn(isolated, char(0));
+        fn(x0, zero);
+        fn(v0, zero);
+        fn(rho0, 0.0);
         forEachOptional([&](auto& a, const auto& fill, bool used) {
             if (used) fn(a, fill);
         });
@@ -155,9 +165,12 @@ private:
     template<class Fn>
     void forEachOptional(Fn&& fn)
     {
-        fn(drhodtDiffusion, 0.0f, use_.lagged); fn(drhodtWall, 0.0f, use_.lagged);
+        fn(drhodtDiffusion, 0.0f, use_.lagged);
+        fn(drhodtWall, 0.0f, use_.lagged);
         fn(diffusion0, 0.0f, use_.lagged);
-        fn(soilShepard, 0.0, use_.soil); fn(porosity, 1.0, use_.soil); fn(dragLinear, 0.0, use_.soil);
+        fn(soilShepard, 0.0, use_.soil);
+        fn(porosity, 1.0, use_.soil);
+        fn(dragLinear, 0.0, use_.soil);
         fn(dragQuadratic, 0.0, use_.soil);
     }
 };
@@ -178,8 +191,8 @@ struct SoilParticles
 {
     std::vector<Vec<D>> x;
     std::vector<double> mass;
-    std::vector<double> volume;   // m_j / rho_j: the mixture volume the particle stands for
-    std::vector<double> porosity; // 1 - soil volume fraction
+    std::vector<double> volume;        // m_j / rho_j: the mixture volume the particle stands for
+    std::vector<double> porosity;      // 1 - soil volume fraction
     std::vector<double> dragLinear;    // mu / k  [kg/(m^3 s)]
     std::vector<double> dragQuadratic; // beta    [1/m]
     std::vector<int> zone;

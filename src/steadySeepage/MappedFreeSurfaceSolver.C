@@ -224,8 +224,7 @@ SteadySolution solveMappedFreeSurface(const SeepageProblem& pr, int nx, int ny, 
         if (!(change < control.tolerance))
             throw std::runtime_error("trial free surface: the surface did not settle in " +
                                      std::to_string(control.maxIterations) + " steps");
-        return extrapolateExitPoint(mesh.X(nx - 2), mesh.surface(nx - 2), mesh.X(nx - 1), mesh.surface(nx - 1), pr) -
-               E;
+        return extrapolateExitPoint(mesh.X(nx - 2), mesh.surface(nx - 2), mesh.X(nx - 1), mesh.surface(nx - 1), pr) - E;
     };
 
     // Outer iteration: the exit point is where the settled surface meets the face, E = exit(E),

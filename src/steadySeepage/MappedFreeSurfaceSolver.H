@@ -18,9 +18,9 @@ namespace seep {
 
 struct FreeSurfaceIteration
 {
-    double tolerance = 1e-8;   // stop when no surface node moves by more than this times H1
+    double tolerance = 1e-8; // stop when no surface node moves by more than this times H1
     int maxIterations = 20000;
-    double relaxation = 1.0;   // surface update s <- s + relaxation (h - s)
+    double relaxation = 1.0; // surface update s <- s + relaxation (h - s)
 };
 
 // nx columns, ny element rows in the wet region; the result is sampled on the nx x ny rectangular

@@ -13,16 +13,16 @@ namespace seep {
 struct SteadySolution
 {
     std::string method;
-    int nx = 0, ny = 0;      // cells; nodes are (nx + 1) x (ny + 1), x fastest
-    double hx = 0, hy = 0;   // node spacing
-    std::vector<double> pressureHead; // psi = p / (rho g) >= 0; 0 in the dry region
-    std::vector<double> qx, qy;       // Darcy velocity [m/s]
+    int nx = 0, ny = 0;                     // cells; nodes are (nx + 1) x (ny + 1), x fastest
+    double hx = 0, hy = 0;                  // node spacing
+    std::vector<double> pressureHead;       // psi = p / (rho g) >= 0; 0 in the dry region
+    std::vector<double> qx, qy;             // Darcy velocity [m/s]
     std::vector<double> surfaceX, surfaceY; // the free surface y = s(x), upstream face to exit point
-    double exitHeight = 0;   // where the free surface meets the downstream face
-    double discharge = 0;    // per unit width [m^2/s], mean over the interior sections
-    double dischargeSpread = 0; // (max - min) / mean of the section discharges: conservation check
+    double exitHeight = 0;                  // where the free surface meets the downstream face
+    double discharge = 0;                   // per unit width [m^2/s], mean over the interior sections
+    double dischargeSpread = 0;             // (max - min) / mean of the section discharges: conservation check
     int iterations = 0;
-    double residual = 0;     // the method's own convergence measure at the end
+    double residual = 0; // the method's own convergence measure at the end
 
     long node(int i, int j) const { return long(j) * (nx + 1) + i; }
     double x(int i) const { return i * hx; }

@@ -13,7 +13,11 @@ namespace {
 VtkXmlArray doubles(const std::string& name, int components, std::size_t tuples,
                     std::function<double(std::size_t k, int c)> value)
 {
-    return {"Float64", name, components, tuples, 8 * std::size_t(components),
+    return {"Float64",
+            name,
+            components,
+            tuples,
+            8 * std::size_t(components),
             [value, components](std::size_t first, std::size_t count, unsigned char* out) {
                 for (std::size_t k = first; k < first + count; ++k)
                     for (int c = 0; c < components; ++c) putBytes(out, value(k, c));
@@ -41,8 +45,9 @@ void writeSteadySolutionFile(const std::filesystem::path& file, const SteadySolu
     x.add("<?xml version=\"1.0\"?>\n"
           "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
           "compressor=\"vtkZLibDataCompressor\">\n"
-          "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + exactNumber(x0) + " " + exactNumber(y0) + " 0\" Spacing=\"" +
-          exactNumber(s.hx) + " " + exactNumber(s.hy) + " 1\" Direction=\"1 0 0 0 1 0 0 0 1\">\n    <FieldData>\n");
+          "  <ImageData WholeExtent=\"" +
+          extent + "\" Origin=\"" + exactNumber(x0) + " " + exactNumber(y0) + " 0\" Spacing=\"" + exactNumber(s.hx) +
+          " " + exactNumber(s.hy) + " 1\" Direction=\"1 0 0 0 1 0 0 0 1\">\n    <FieldData>\n");
     const std::string field(6, ' '), point(8, ' ');
     x.array(doubles("surfaceX", 1, m, [&](std::size_t k, int) { return s.surfaceX[k]; }), field,
             "NumberOfTuples=\"" + std::to_string(m) + "\"");

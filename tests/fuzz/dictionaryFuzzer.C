@@ -6,8 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -17,7 +17,8 @@ const std::string fileName = "fuzz/system/caseDict";
 void expectNamesFile(const seep::InputError& e)
 {
     const std::string what = e.what();
-    if (e.file().empty() || what.rfind(e.file(), 0) != 0 || e.message().empty()) {
+    if (e.file().empty() || what.rfind(e.file(), 0) != 0 || e.message().empty())
+    {
         std::fprintf(stderr, "InputError without a file or message: '%s'\n", what.c_str());
         std::abort();
     }
@@ -26,9 +27,12 @@ void expectNamesFile(const seep::InputError& e)
 template<class Read>
 void attempt(Read read)
 {
-    try {
+    try
+    {
         read();
-    } catch (const seep::InputError& e) {
+    }
+    catch (const seep::InputError& e)
+    {
         expectNamesFile(e);
     }
 }
@@ -37,8 +41,10 @@ void attempt(Read read)
 void readEverything(const seep::Dictionary& dict, int depth)
 {
     attempt([&] { dict.checkKeywords({"type", "value", "startTime", "endTime", "dp"}); });
-    for (const std::string& key : dict.keys()) {
-        if (dict.isDict(key)) {
+    for (const std::string& key : dict.keys())
+    {
+        if (dict.isDict(key))
+        {
             attempt([&] { readEverything(dict.subDict(key), depth + 1); });
             continue;
         }
@@ -55,7 +61,8 @@ void readEverything(const seep::Dictionary& dict, int depth)
         attempt([&] { dict.getVectorList(key, 3); });
         attempt([&] { dict.getWord(key, {"on", "off", "Verlet", "symplectic"}); });
         attempt([&] {
-            if (depth < 8) {
+            if (depth < 8)
+            {
                 for (const auto& element : dict.getDictList(key)) readEverything(element.second, depth + 1);
             }
         });
@@ -68,10 +75,13 @@ void readEverything(const seep::Dictionary& dict, int depth)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const std::string text(reinterpret_cast<const char*>(data), size);
-    try {
+    try
+    {
         const seep::Dictionary dict = seep::Dictionary::parse(text, fileName);
         readEverything(dict, 0);
-    } catch (const seep::InputError& e) {
+    }
+    catch (const seep::InputError& e)
+    {
         expectNamesFile(e);
     }
     return 0;

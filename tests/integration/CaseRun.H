@@ -24,8 +24,7 @@ class CaseRun
 {
 public:
     // `source` relative to the source tree, e.g. "tutorials/hydrostatic/tank"
-    CaseRun(const std::string& source, const std::string& name)
-        : dir_(fs::path(SEEPSPH_TEST_SCRATCH) / name)
+    CaseRun(const std::string& source, const std::string& name) : dir_(fs::path(SEEPSPH_TEST_SCRATCH) / name)
     {
         fs::remove_all(dir_);
         fs::create_directories(dir_.parent_path());
@@ -56,8 +55,7 @@ public:
     int run(const std::string& app) const
     {
         const std::string cmd = "OMP_NUM_THREADS=1 " + std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " +
-                                dir_.string() + " > " +
-                                (dir_ / ("log." + app)).string() + " 2>&1";
+                                dir_.string() + " > " + (dir_ / ("log." + app)).string() + " 2>&1";
         const int status = std::system(cmd.c_str());
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }

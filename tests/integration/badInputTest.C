@@ -26,9 +26,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir)
 
 struct Mutation
 {
-    std::string file; // relative to the case
-    int line;         // 1-based
-    std::string text; // the line as broken
+    std::string file;    // relative to the case
+    int line;            // 1-based
+    std::string text;    // the line as broken
     std::string keyword; // as written after the break (misspelt, or the original)
 };
 
@@ -78,7 +78,8 @@ TEST(BadInput, EveryEntryBrokenStopsWithItsFileAndLineAndTouchesNothing)
     c.replace("system/controlDict", "endTime         100;", "endTime         1;  ");
     c.replace("system/controlDict", "writeInterval   5;", "writeInterval   0.5;");
     ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
-    for (const char* log : {"log.seepPotentialFoam", "log.blockParticles", "log.seepSphFoam"}) fs::remove(c.dir() / log);
+    for (const char* log : {"log.seepPotentialFoam", "log.blockParticles", "log.seepSphFoam"})
+        fs::remove(c.dir() / log);
     const auto before = snapshot(c.dir());
 
     std::vector<Mutation> mutations;

@@ -32,12 +32,21 @@ double meanSurface(const CaseRun& c, double t, double x0, double x1, double* low
     for (const auto& e : fs::directory_iterator(c.dir() / "postProcessing/freeSurface"))
     {
         const double te = std::stod(e.path().filename().string());
-        if (te >= t - 1e-9 && te < best) { best = te; file = e.path() / "freeSurface.xy"; }
+        if (te >= t - 1e-9 && te < best)
+        {
+            best = te;
+            file = e.path() / "freeSurface.xy";
+        }
     }
     double sum = 0.0, low = 1e30;
     int n = 0;
     for (const auto& row : CaseRun::readTable(file))
-        if (row[0] > x0 && row[0] < x1) { sum += row[1]; low = std::min(low, row[1]); ++n; }
+        if (row[0] > x0 && row[0] < x1)
+        {
+            sum += row[1];
+            low = std::min(low, row[1]);
+            ++n;
+        }
     if (lowest) *lowest = low;
     return n ? sum / n : std::nan("");
 }
@@ -57,15 +66,16 @@ TEST(RapidDrawdown, ReservoirEmptiesAndDamDrains)
     // back through the inlet). Measured: 119.75 -> 38.75 m2, -65 - 16 m2.
     const std::string volumes = c.lastLogLine("seepSphFoam", "Volume (per unit width)");
     double in = 0.0, out = 0.0;
-    ASSERT_EQ(std::sscanf(volumes.c_str(), "Volume (per unit width) in through inlets %lf m2, out through outlets %lf", &in, &out), 2)
+    ASSERT_EQ(std::sscanf(volumes.c_str(), "Volume (per unit width) in through inlets %lf m2, out through outlets %lf",
+                          &in, &out),
+              2)
         << volumes;
     EXPECT_NEAR(waterVolume(c, "60") - waterVolume(c, "0"), in - out, 1e-6);
     EXPECT_LT(in, -40.0) << "the reservoir (8 m x 7 m above the tail water) must have drained through the inlet";
 
     // The reservoir follows the level: from 20 s on its surface (x from -6 to -1 m) within dp of
     // 2 m (measured 1.84 to 2.04 m; 1.77 m at 10 s, the undershoot of the emptying).
-    for (double t : {20.0, 30.0, 40.0, 50.0, 60.0})
-        EXPECT_NEAR(meanSurface(c, t, -6.0, -1.0), 2.0, dp) << "t = " << t;
+    for (double t : {20.0, 30.0, 40.0, 50.0, 60.0}) EXPECT_NEAR(meanSurface(c, t, -6.0, -1.0), 2.0, dp) << "t = " << t;
 
     // The dam drains: its mean surface falls between successive outputs from 10 s on (measured
     // 8.00, 7.00, 6.07, 5.19, 4.38, 3.68 m at 10 ... 60 s) and never below the tail water less

@@ -39,7 +39,8 @@ TEST(DryRun, EstimatesAndWritesNothing)
     // before blockParticles: the particles come from the blocks
     ASSERT_EQ(dryRun(c, "dryRun.log1"), 0) << CaseRun::readText(c.dir().parent_path() / "dryRun.log1");
     const std::string log = CaseRun::readText(c.dir().parent_path() / "dryRun.log1");
-    EXPECT_NE(log.find("Particles from system/blockParticlesDict (blockParticles not run yet): "), std::string::npos) << log;
+    EXPECT_NE(log.find("Particles from system/blockParticlesDict (blockParticles not run yet): "), std::string::npos)
+        << log;
     EXPECT_NE(log.find("First time step "), std::string::npos) << log;
     EXPECT_NE(log.find("Memory: peak "), std::string::npos) << log;
     EXPECT_NE(log.find("Estimate to endTime 100 s: about "), std::string::npos) << log;

@@ -57,6 +57,5 @@ TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
     const double expected = 1.0 * balancedDarcySpeed(drag, 1000.0, 1000.0 * 9.81 * 1.0);
     EXPECT_NEAR(expected, 1.30e-3, 0.01e-3);
     EXPECT_NEAR(qExact, expected, 0.15 * expected);
-    for (const CaseRun* c : {&exact, &explicitDrag})
-        EXPECT_TRUE(c->nothingLost());
+    for (const CaseRun* c : {&exact, &explicitDrag}) EXPECT_TRUE(c->nothingLost());
 }

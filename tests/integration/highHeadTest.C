@@ -37,8 +37,9 @@ TEST(HighHead, DamAt30MetresOfHead)
     // within dp/2 (RMS, referenceError) of seepPotentialFoam's (measured 0.55 m; the 10 m dam at
     // dp = 0.5 m is 0.13 m off, 0.40 m scaled).
     const auto q = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
-    const double mean = (CaseRun::mean(q, 1, 200.0, 240.0) + CaseRun::mean(q, 2, 200.0, 240.0) +
-                         CaseRun::mean(q, 3, 200.0, 240.0)) / 3.0;
+    const double mean =
+        (CaseRun::mean(q, 1, 200.0, 240.0) + CaseRun::mean(q, 2, 200.0, 240.0) + CaseRun::mean(q, 3, 200.0, 240.0)) /
+        3.0;
     EXPECT_NEAR(mean, 2.88, 0.05 * 2.88);
     const auto distance = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
     EXPECT_LT(CaseRun::mean(distance, 1, 200.0, 240.0), 0.5 * dp);

@@ -66,9 +66,9 @@ double clockTime(const CaseRun& c)
 // when the signal ended it).
 int runStopped(const CaseRun& c, const char* signal, double delay)
 {
-    const std::string cmd = "OMP_NUM_THREADS=1 timeout --preserve-status -s " + std::string(signal) + " " + std::to_string(delay) + " " +
-                            SEEPSPH_BIN_DIR + "/seepSphFoam -case " + c.dir().string() + " > " +
-                            (c.dir() / "log.stopped").string() + " 2>&1";
+    const std::string cmd = "OMP_NUM_THREADS=1 timeout --preserve-status -s " + std::string(signal) + " " +
+                            std::to_string(delay) + " " + SEEPSPH_BIN_DIR + "/seepSphFoam -case " + c.dir().string() +
+                            " > " + (c.dir() / "log.stopped").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -162,7 +162,8 @@ TEST_P(Resume, AfterSigkillAtARandomInstant)
         const double delay = std::uniform_real_distribution<double>(0.1, 0.9)(random) * clockTime(a);
         RecordProperty("kill" + std::to_string(k), std::to_string(delay));
         const int code = runStopped(b, "KILL", delay);
-        SCOPED_TRACE("kill " + std::to_string(k) + " after " + std::to_string(delay) + " s, exit " + std::to_string(code));
+        SCOPED_TRACE("kill " + std::to_string(k) + " after " + std::to_string(delay) + " s, exit " +
+                     std::to_string(code));
         for (const auto& t : fs::directory_iterator(b.dir())) // no half-written time directory
         {
             if (!t.is_directory() || t.path().filename().string()[0] == '.' || !fs::exists(t.path() / "positions"))

@@ -59,7 +59,8 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
     // one that tells the two starts apart).
     const auto sections = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
     const double q = (CaseRun::mean(sections, 1, 0.0, 20.0) + CaseRun::mean(sections, 2, 0.0, 20.0) +
-                      CaseRun::mean(sections, 3, 0.0, 20.0)) / 3.0;
+                      CaseRun::mean(sections, 3, 0.0, 20.0)) /
+                     3.0;
     EXPECT_NEAR(q, 0.96, 0.05 * 0.96);
 
     // The surface stays on the reference: RMS within dp/2 = 0.25 m (a Shepard-sum surface is
@@ -67,8 +68,9 @@ TEST(DarcyDamFromSteadyState, SteadyFromTheStart)
     // start is 3.0 and 1.24 m off at those times.
     const auto ref = CaseRun::readTable(c.dir() / "postProcessing/seepPotentialFoam/freeSurface.xy");
     for (const char* t : {"10", "20"})
-        EXPECT_LT(rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
-                  0.25)
+        EXPECT_LT(
+            rmsFromReference(CaseRun::readTable(c.dir() / "postProcessing/freeSurface" / t / "freeSurface.xy"), ref),
+            0.25)
             << "at t = " << t << " s";
     EXPECT_TRUE(c.nothingLost());
 }

@@ -1,5 +1,6 @@
 // The checks of system/blockParticlesDict before anything is written (ParticleBlocks.C,
 // BlockOverlaps.C): errors name the file, the line and the keyword; warnings go to stderr.
+#include "BlockType.H"
 #include "ParticleBlocks.H"
 
 #include "InputErrorText.H"
@@ -40,7 +41,8 @@ const std::string base = "    base { type wall; box (-8 0) (8 12); sides (bottom
 TEST(BlockChecks, OverlappingWaterBlocksAreAnError)
 {
     const std::string blocks = "    left  { type fluid; box (-4 0) (0 4); }\n"
-                               "    right { type fluid; box (-2 0) (2 4); }\n" + base;
+                               "    right { type fluid; box (-2 0) (2 4); }\n" +
+                               base;
     EXPECT_EQ(errorOf([&] { generate(blocks); }),
               "system/blockParticlesDict:5: blocks 'left' (fluid, line 4) and 'right' (fluid) overlap: 32 particles "
               "of 'right' lie closer than 0.75 dp to those of 'left', one at (-1.75 0.25). Only soil may share its "
@@ -52,16 +54,19 @@ TEST(BlockChecks, ShiftedLatticesOverlapToo)
     // the right block's lattice shifted by dp/2 along both axes: in the overlap its particles lie
     // dp/sqrt(2) from the left block's, never on them: 3 columns of 8 (x = -1, -0.5, 0; y = 0.5 .. 4)
     const std::string blocks = "    left  { type fluid; box (-4 0) (0 4); }\n"
-                               "    right { type fluid; box (-1.25 0.25) (0.75 4.25); }\n" + base;
+                               "    right { type fluid; box (-1.25 0.25) (0.75 4.25); }\n" +
+                               base;
     EXPECT_NE(errorOf([&] { generate(blocks); }).find("blocks 'left' (fluid, line 4) and 'right' (fluid) overlap: 24 "),
               std::string::npos)
         << errorOf([&] { generate(blocks); });
     // an overlap of a quarter spacing leaves them 0.75 dp apart: the least that is not reported
     EXPECT_NO_THROW(generate("    left  { type fluid; box (-4 0) (0 4); }\n"
-                             "    right { type fluid; box (-0.125 0) (1.875 4); }\n" + base));
+                             "    right { type fluid; box (-0.125 0) (1.875 4); }\n" +
+                             base));
     // water inside a wall
-    EXPECT_NE(errorOf([&] { generate("    water { type fluid; box (0 -1) (5 5); }\n" + base); })
-                  .find("blocks 'water' (fluid, line 4) and 'base' (wall) overlap"),
+    EXPECT_NE(errorOf([&] {
+                  generate("    water { type fluid; box (0 -1) (5 5); }\n" + base);
+              }).find("blocks 'water' (fluid, line 4) and 'base' (wall) overlap"),
               std::string::npos);
 }
 
@@ -70,7 +75,8 @@ TEST(BlockChecks, TouchingBlocksAndWaterOrWallsInSoilAreNot)
     const std::string blocks = "    reservoir { type fluid; box (-4 0) (0 4); }\n"
                                "    damWater  { type fluid; box (0 0) (5 4); }\n" // in the dam's pores
                                "    dam       { type soil; box (0 0) (5 10); zone dam; }\n"
-                               "    core      { type wall; box (2 5) (3.5 8); }\n" + base; // a wall in the soil, above the water
+                               "    core      { type wall; box (2 5) (3.5 8); }\n" +
+                               base; // a wall in the soil, above the water
     ParticleTable t;
     EXPECT_NO_THROW(t = generate(blocks));
     EXPECT_EQ(t.size(), std::size_t(8 * 8 + 10 * 8 + 10 * 20 + 3 * 6 + 32 * 4));
@@ -95,8 +101,9 @@ TEST(BlockChecks, AFluidLevelBelowTheTopOfItsBoxIsAnError)
               "system/blockParticlesDict:4: keyword 'level': level 3 lies inside of the box (y from 0 to 4): the "
               "water above it would hang without pressure; the level is the free surface, at or above the box's top "
               "(lower the box's top to the level)");
-    EXPECT_NE(errorOf([&] { generate("    water { type fluid; box (-4 1) (0 4); level 0.5; }\n" + base); })
-                  .find("level 0.5 lies below the bottom of the box"),
+    EXPECT_NE(errorOf([&] {
+                  generate("    water { type fluid; box (-4 1) (0 4); level 0.5; }\n" + base);
+              }).find("level 0.5 lies below the bottom of the box"),
               std::string::npos);
     // above the top: a block under pressure (below a lid, say), legal
     EXPECT_NO_THROW(generate("    water { type fluid; box (-4 0) (0 4); level 6; }\n" + base));
@@ -130,8 +137,8 @@ TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
     EXPECT_EQ(warningsOf(dam + "    up { type inlet; plane -7; level 11; top 10; layers 4; }\n"), "");
     // a weir (a filled wall) on a soil foundation: its top is the crest
     EXPECT_EQ(warningsOf("    foundation { type soil; box (0 0) (5 3); zone dam; }\n"
-                         "    weir { type wall; box (1 3) (2.5 10); }\n" + base +
-                         "    up { type inlet; plane -7; level 8; layers 4; }\n"),
+                         "    weir { type wall; box (1 3) (2.5 10); }\n" +
+                         base + "    up { type inlet; plane -7; level 8; layers 4; }\n"),
               "");
     // below the soil's base (a dam on a raised foundation)
     warnings = warningsOf("    dam { type soil; box (0 3) (5 10); zone dam; }\n" + base +
@@ -149,4 +156,46 @@ TEST(BlockChecks, ACornerOutOfRangeIsAnInputError)
                   .find("system/blockParticlesDict:4: keyword 'box': a corner of box is out of range for a double; "
                         "found '(0 0) (2 1e400)'"),
               std::string::npos);
+}
+
+// A block type is one class and its registration line, here in this file: blockParticlesDict
+// selects it by name, it fills its own particles, and the checks after every block (overlaps)
+// apply to it through its material.
+namespace {
+
+class PointWall final : public BlockType
+{
+public:
+    BlockMaterial material() const override { return BlockMaterial::wall; }
+    void generate(const std::string&, const Dictionary& b, BlockBuild& build) const override
+    {
+        b.checkKeywords({"type", "at"});
+        const auto x = b.getNumbers("at", 2);
+        build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.waterMass(), 0.0,
+                  Kind::wall);
+    }
+};
+
+} // namespace
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, testPointWall, [] { return std::make_unique<PointWall>(); })
+
+TEST(BlockChecks, ANewBlockTypeIsOneClassAndOneRegistration)
+{
+    const ParticleTable t = generate("    post { type testPointWall; at (1.25 2.25); }\n" + base);
+    ASSERT_GT(t.size(), 1u);
+    EXPECT_EQ(t.positions[0][0], 1.25);
+    EXPECT_EQ(t.type[0], long(Kind::wall));
+    // a wall of the new type inside water overlaps it, as any wall would
+    EXPECT_NE(errorOf([&] {
+                  generate(
+                      "    water { type fluid; box (0 0) (4 4); }\n    post { type testPointWall; at (1.25 2.25); }\n" +
+                      base);
+              }).find("blocks 'water' (fluid, line 4) and 'post' (testPointWall) overlap"),
+              std::string::npos);
+    EXPECT_NE(
+        errorOf([&] { generate("    post { type testPointWal; at (1 2); }\n" + base); })
+            .find("keyword 'type': unknown value 'testPointWal'; did you mean 'testPointWall'? (valid: fluid, inlet, "
+                  "outlet, soil, testPointWall, wall)"),
+        std::string::npos);
 }

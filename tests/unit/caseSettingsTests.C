@@ -44,14 +44,15 @@ TEST(RunControls, SteadyStateErrors)
               std::string::npos);
     EXPECT_NE(errorOf([] { controls("stopAt steadyState;\nsteadyState { interval 2; }\n"); }).find("'surface'"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { controls("stopAt steadyState;\nsteadyState { surface -1; }\n"); })
-                  .find("surface must be a positive length"),
+    EXPECT_NE(errorOf([] {
+                  controls("stopAt steadyState;\nsteadyState { surface -1; }\n");
+              }).find("surface must be a positive length"),
               std::string::npos);
     EXPECT_NE(errorOf([] { controls("steadyState { surface 0.1; }\n"); }).find("stopAt steadyState only"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { controls("stopAt steadyState;\nsteadyState { surface 0.1; intervall 3; }\n"); })
-                  .find("interval"),
-              std::string::npos); // misspelt keyword: the suggestion names the right one
+    EXPECT_NE(
+        errorOf([] { controls("stopAt steadyState;\nsteadyState { surface 0.1; intervall 3; }\n"); }).find("interval"),
+        std::string::npos); // misspelt keyword: the suggestion names the right one
     EXPECT_NE(errorOf([] { controls("stopAt steady;\n"); }).find("steadyState"), std::string::npos);
 }
 
@@ -60,12 +61,13 @@ TEST(Schemes, VerletChoices)
     const SchemeSettings v = schemes("timeIntegration Verlet;\nVerletSteps 20;\n");
     EXPECT_EQ(v.timeScheme, TimeScheme::verlet);
     EXPECT_EQ(v.verletSteps, 20);
-    EXPECT_EQ(v.drag, DragIntegration::exact); // Verlet's default
+    EXPECT_EQ(v.drag, DragIntegration::exact);             // Verlet's default
     EXPECT_EQ(schemes("").timeScheme, TimeScheme::verlet); // the default (docs/accuracy.md)
     EXPECT_EQ(schemes("").drag, DragIntegration::exact);
     EXPECT_EQ(schemes("timeIntegration symplectic;\n").drag, DragIntegration::explicitEuler);
-    EXPECT_NE(errorOf([] { schemes("timeIntegration symplectic;\nVerletSteps 20;\n"); })
-                  .find("system/sphSchemes:2: keyword 'VerletSteps'"),
+    EXPECT_NE(errorOf([] {
+                  schemes("timeIntegration symplectic;\nVerletSteps 20;\n");
+              }).find("system/sphSchemes:2: keyword 'VerletSteps'"),
               std::string::npos);
     EXPECT_NE(errorOf([] { schemes("timeIntegration Verlet;\nVerletSteps 0;\n"); }).find("at least 1"),
               std::string::npos);

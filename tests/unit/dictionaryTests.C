@@ -17,9 +17,12 @@ namespace {
 // The InputError thrown by `action`; fails the test if none is thrown.
 InputError errorOf(const std::function<void()>& action)
 {
-    try {
+    try
+    {
         action();
-    } catch (const InputError& error) {
+    }
+    catch (const InputError& error)
+    {
         return error;
     }
     ADD_FAILURE() << "expected an InputError";
@@ -31,10 +34,7 @@ InputError parseError(const std::string& text, const std::string& fileName = "sy
     return errorOf([&] { Dictionary::parse(text, fileName); });
 }
 
-std::string what(const InputError& error)
-{
-    return error.what();
-}
+std::string what(const InputError& error) { return error.what(); }
 
 // A fresh folder per test under the system temporary directory, removed afterwards.
 class TempDir
@@ -65,11 +65,14 @@ public:
     {
         const fs::path previous = fs::current_path();
         fs::current_path(path_);
-        try {
+        try
+        {
             Dictionary result = action();
             fs::current_path(previous);
             return result;
-        } catch (...) {
+        }
+        catch (...)
+        {
             fs::current_path(previous);
             throw;
         }
@@ -87,8 +90,8 @@ private:
 
 TEST(Dictionary, ReadsKeywordValueEntries)
 {
-    const Dictionary d = Dictionary::parse("endTime 10;\ndeltaT 1e-3;\nsolver laminar;\ntitle \"dam break\";\n",
-                                           "system/controlDict");
+    const Dictionary d =
+        Dictionary::parse("endTime 10;\ndeltaT 1e-3;\nsolver laminar;\ntitle \"dam break\";\n", "system/controlDict");
     EXPECT_DOUBLE_EQ(d.get<double>("endTime"), 10.0);
     EXPECT_DOUBLE_EQ(d.get<double>("deltaT"), 1e-3);
     EXPECT_EQ(d.get<std::string>("solver"), "laminar");
@@ -101,21 +104,23 @@ TEST(Dictionary, ReadsKeywordValueEntries)
 
 TEST(Dictionary, ClassifiesNumbersAndWords)
 {
-    const Dictionary d = Dictionary::parse(
-        "a 1; b -2.5; c 1e-3; d 1.5E+2; e .5; f 5.; g +3;"
-        "w1 laminar; w2 Ergun; w3 0.5e; w4 1.5x; w5 a-b; w6 ns::type<scalar>; w7 -; w8 e5; w9 1e+;",
-        "f");
-    const std::vector<std::pair<std::string, double>> numbers{
-        {"a", 1}, {"b", -2.5}, {"c", 1e-3}, {"d", 150}, {"e", 0.5}, {"f", 5}, {"g", 3}};
-    for (const auto& [key, value] : numbers) {
+    const Dictionary d =
+        Dictionary::parse("a 1; b -2.5; c 1e-3; d 1.5E+2; e .5; f 5.; g +3;"
+                          "w1 laminar; w2 Ergun; w3 0.5e; w4 1.5x; w5 a-b; w6 ns::type<scalar>; w7 -; w8 e5; w9 1e+;",
+                          "f");
+    const std::vector<std::pair<std::string, double>> numbers{{"a", 1},   {"b", -2.5}, {"c", 1e-3}, {"d", 150},
+                                                              {"e", 0.5}, {"f", 5},    {"g", 3}};
+    for (const auto& [key, value] : numbers)
+    {
         ASSERT_EQ(d.entry(key).tokens.size(), 1u) << key;
         EXPECT_EQ(d.entry(key).tokens[0].type, seep::Token::Type::number) << key;
         EXPECT_DOUBLE_EQ(d.get<double>(key), value) << key;
     }
     const std::vector<std::pair<std::string, std::string>> words{
-        {"w1", "laminar"}, {"w2", "Ergun"}, {"w3", "0.5e"}, {"w4", "1.5x"}, {"w5", "a-b"},
-        {"w6", "ns::type<scalar>"}, {"w7", "-"}, {"w8", "e5"}, {"w9", "1e+"}};
-    for (const auto& [key, text] : words) {
+        {"w1", "laminar"},          {"w2", "Ergun"}, {"w3", "0.5e"}, {"w4", "1.5x"}, {"w5", "a-b"},
+        {"w6", "ns::type<scalar>"}, {"w7", "-"},     {"w8", "e5"},   {"w9", "1e+"}};
+    for (const auto& [key, text] : words)
+    {
         EXPECT_EQ(d.entry(key).tokens[0].type, seep::Token::Type::word) << key;
         EXPECT_EQ(d.get<std::string>(key), text) << key;
     }
@@ -327,8 +332,8 @@ TEST(Dictionary, ReadsVectorsOfExactlyNNumbers)
 
 TEST(Dictionary, ReadsScalarLists)
 {
-    const Dictionary d = Dictionary::parse("a (1 2.5 -3);\nempty ();\nsized 2(4 5);\nwrong 3(4 5);\nbad (1 (2));\n",
-                                           "f");
+    const Dictionary d =
+        Dictionary::parse("a (1 2.5 -3);\nempty ();\nsized 2(4 5);\nwrong 3(4 5);\nbad (1 (2));\n", "f");
     EXPECT_EQ(d.getScalarList("a"), (std::vector<double>{1, 2.5, -3}));
     EXPECT_TRUE(d.getScalarList("empty").empty());
     EXPECT_EQ(d.getScalarList("sized"), (std::vector<double>{4, 5}));
@@ -411,12 +416,14 @@ TEST(Dictionary, ReadsListsOfNamedAndUnnamedDictionaries)
     EXPECT_TRUE(d.getDictList("none").empty());
 
     const InputError missing = errorOf([&] { blocks[1].second.get<double>("k"); });
-    EXPECT_EQ(what(missing), "constant/blockDict:8: missing keyword 'k' in dictionary 'constant/blockDict/blocks/soil'");
+    EXPECT_EQ(what(missing),
+              "constant/blockDict:8: missing keyword 'k' in dictionary 'constant/blockDict/blocks/soil'");
 }
 
 TEST(Dictionary, DictListRejectsOtherValues)
 {
-    const Dictionary d = Dictionary::parse("a 1;\nnums (1 2);\nword fluid;\nsub { }\nmixed\n(\n  f { }\n  3\n);\n", "f");
+    const Dictionary d =
+        Dictionary::parse("a 1;\nnums (1 2);\nword fluid;\nsub { }\nmixed\n(\n  f { }\n  3\n);\n", "f");
     EXPECT_EQ(errorOf([&] { d.getDictList("nums"); }).line(), 2);
     EXPECT_EQ(errorOf([&] { d.getDictList("word"); }).line(), 3);
     EXPECT_EQ(errorOf([&] { d.getDictList("sub"); }).line(), 4);
@@ -558,8 +565,8 @@ TEST(Dictionary, UndefinedMacroNamesFileLineAndMacro)
     EXPECT_EQ(error.line(), 4);
 
     EXPECT_EQ(parseError("s { a 1; }\nb $s.b;\n").line(), 2);
-    EXPECT_EQ(parseError("s { a 1; }\nb $a;\n").line(), 2);            // not visible outside s
-    EXPECT_EQ(parseError("s { t { a 1; } }\nb $:t.a;\n").line(), 2);   // t is not top-level
+    EXPECT_EQ(parseError("s { a 1; }\nb $a;\n").line(), 2);              // not visible outside s
+    EXPECT_EQ(parseError("s { t { a 1; } }\nb $:t.a;\n").line(), 2);     // t is not top-level
     EXPECT_EQ(parseError("s\n{\n    x $s.y;\n    y 1;\n}\n").line(), 3); // s is not finished
     error = parseError("a 1;\n$nothing;\n");
     EXPECT_EQ(what(error), "system/controlDict:2: undefined macro '$nothing'");
@@ -803,7 +810,8 @@ TEST(Dictionary, SubDictOfAValueIsAnError)
 
 TEST(Dictionary, CheckKeywordsSuggestsTheNearest)
 {
-    const Dictionary d = Dictionary::parse("endTime 1;\ndeltaT 1;\n\n\nwirteInterval 2;\nfoo 1;\n", "system/controlDict");
+    const Dictionary d =
+        Dictionary::parse("endTime 1;\ndeltaT 1;\n\n\nwirteInterval 2;\nfoo 1;\n", "system/controlDict");
     const std::set<std::string> allowed{"endTime", "deltaT", "writeInterval"};
     EXPECT_EQ(what(errorOf([&] { d.checkKeywords(allowed); })),
               "system/controlDict:5: unknown keyword 'wirteInterval'; did you mean 'writeInterval'?");
@@ -854,7 +862,7 @@ TEST(Dictionary, NearestWord)
     EXPECT_EQ(seep::nearestWord("completelyDifferent", words), "");
     EXPECT_EQ(seep::nearestWord("x", {}), "");
     EXPECT_EQ(seep::nearestWord("abcd", {"abcdefg"}), "abcdefg"); // 3 edits
-    EXPECT_EQ(seep::nearestWord("abcd", {"abcdefgh"}), "");      // 4 edits
+    EXPECT_EQ(seep::nearestWord("abcd", {"abcdefgh"}), "");       // 4 edits
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -918,7 +926,14 @@ TEST(Dictionary, EntriesUsedAsMacrosAreNotUnknownKeywords)
     const Dictionary d = Dictionary::parse("H1 10;\nlevl 3;\nblock { level $H1; }\n", "system/blockParticlesDict");
     // H1 is a user parameter (used as $H1); levl is a typo nobody refers to
     EXPECT_EQ(what([&] {
-                  try { d.checkKeywords({"block"}); } catch (const InputError& e) { return e; }
+                  try
+                  {
+                      d.checkKeywords({"block"});
+                  }
+                  catch (const InputError& e)
+                  {
+                      return e;
+                  }
                   return InputError("", 0, "no error");
               }()),
               "system/blockParticlesDict:2: unknown keyword 'levl'; valid keywords: block");
@@ -945,7 +960,8 @@ TEST(Dictionary, NestingDeeperThan64LevelsIsAnError)
 TEST(Dictionary, MacrosThatExpandWithoutBoundAreAnError)
 {
     std::string doubling = "a0 (1 2 3 4 5 6 7 8 9 10);\n";
-    for (int i = 1; i < 30; ++i) {
+    for (int i = 1; i < 30; ++i)
+    {
         const std::string m = " $a" + std::to_string(i - 1);
         doubling += "a" + std::to_string(i) + " (" + m + m + m + m + ");\n";
     }
@@ -953,7 +969,8 @@ TEST(Dictionary, MacrosThatExpandWithoutBoundAreAnError)
               "system/controlDict:8: macro '$a6': macros in this file expand to more than 200000 tokens "
               "(a macro that copies itself, doubled at each level?)");
     std::string dicts = "d0 { x 1; y (1 2 3); }\n";
-    for (int i = 1; i < 30; ++i) {
+    for (int i = 1; i < 30; ++i)
+    {
         const std::string m = " $d" + std::to_string(i - 1) + ";";
         dicts += "d" + std::to_string(i) + " { a" + m + " b" + m + " c" + m + " }\n";
     }
@@ -976,7 +993,9 @@ TEST(Dictionary, AValueFromAMacroSaysWhereItWasWritten)
     std::ofstream(dir / "system/caseDict") << "#include \"params\"\nd2 $depth;\nlevel $d2;\n";
     const Dictionary d = Dictionary::readFile(dir / "system/caseDict");
     const std::string message = what(errorOf([&] { d.get<double>("level"); }));
-    EXPECT_EQ(message, (dir / "system/caseDict").string() + ":3: keyword 'level': expected a number, found "
-                           "'notANumber' (from $d2, " + (dir / "system/params").string() + ":1)");
+    EXPECT_EQ(message, (dir / "system/caseDict").string() +
+                           ":3: keyword 'level': expected a number, found "
+                           "'notANumber' (from $d2, " +
+                           (dir / "system/params").string() + ":1)");
     fs::remove_all(dir);
 }

@@ -44,8 +44,7 @@ protected:
     void SetUp() override
     {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("seepFieldFileTests_" + std::to_string(::getpid()) + "_" + info->name());
+        dir_ = fs::temp_directory_path() / ("seepFieldFileTests_" + std::to_string(::getpid()) + "_" + info->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -65,8 +64,7 @@ protected:
     static std::vector<std::string> listing(const fs::path& dir)
     {
         std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(dir))
-            names.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
         std::sort(names.begin(), names.end());
         return names;
     }
@@ -109,13 +107,17 @@ std::vector<double> awkwardDoubles(std::size_t n, unsigned seed)
                              9007199254740993.0,
                              123456789012345678.0};
     std::uniform_real_distribution<double> uniform(-1e3, 1e3);
-    while (v.size() < n) {
+    while (v.size() < n)
+    {
         double d;
-        if (v.size() % 2) {
+        if (v.size() % 2)
+        {
             const std::uint64_t b = rng();
             std::memcpy(&d, &b, sizeof d);
             if (!std::isfinite(d)) continue;
-        } else {
+        }
+        else
+        {
             d = uniform(rng);
         }
         v.push_back(d);
@@ -124,16 +126,22 @@ std::vector<double> awkwardDoubles(std::size_t n, unsigned seed)
 }
 
 // Runs `f`, expects a seep::InputError naming `file` and `line`; returns its message.
-template <class F> std::string expectInputError(F f, const fs::path& file, int line)
+template<class F>
+std::string expectInputError(F f, const fs::path& file, int line)
 {
-    try {
+    try
+    {
         f();
-    } catch (const seep::InputError& e) {
+    }
+    catch (const seep::InputError& e)
+    {
         EXPECT_EQ(e.file(), file.string()) << e.what();
         EXPECT_EQ(e.line(), line) << e.what();
         EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
         return e.message();
-    } catch (const std::exception& e) {
+    }
+    catch (const std::exception& e)
+    {
         ADD_FAILURE() << "expected seep::InputError, got: " << e.what();
         return {};
     }
@@ -207,7 +215,8 @@ TEST_F(FieldFileTest, ScalarPrecision17IsBitwiseExact)
     seep::writeScalarField(path("1/rho"), "1", v, 17);
     const auto r = seep::readScalarField(path("1/rho"));
     ASSERT_EQ(r.size(), v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
         ASSERT_EQ(bits(r[i]), bits(v[i])) << "entry " << i << ": " << v[i];
     }
 }
@@ -220,20 +229,16 @@ TEST_F(FieldFileTest, VectorPrecision17IsBitwiseExact)
     seep::writeVectorField(path("U"), "2.5", v, 17);
     const auto r = seep::readVectorField(path("U"));
     ASSERT_EQ(r.size(), v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
         for (int k = 0; k < 3; ++k) ASSERT_EQ(bits(r[i][k]), bits(v[i][k])) << i << " " << k;
     }
 }
 
 TEST_F(FieldFileTest, LabelRoundTrip)
 {
-    const std::vector<long> v = {0,
-                                 1,
-                                 -1,
-                                 42,
-                                 2147483648L,
-                                 std::numeric_limits<long>::max(),
-                                 std::numeric_limits<long>::min()};
+    const std::vector<long> v = {
+        0, 1, -1, 42, 2147483648L, std::numeric_limits<long>::max(), std::numeric_limits<long>::min()};
     seep::writeLabelField(path("0/id"), "0", v);
     EXPECT_EQ(seep::readLabelField(path("0/id")), v);
     EXPECT_NE(readText(path("0/id")).find("class       labelField;"), std::string::npos);
@@ -257,7 +262,8 @@ TEST_F(FieldFileTest, LargeFieldRoundTrip)
     const std::size_t n = 1000000;
     std::vector<Vector3> v(n);
     std::vector<double> s(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
+    {
         v[i] = {i * 1e-3, -0.5 * i, 1.0 / (i + 1)};
         s[i] = std::sqrt(double(i));
     }
@@ -269,27 +275,26 @@ TEST_F(FieldFileTest, LargeFieldRoundTrip)
 
 TEST_F(FieldFileTest, CommentsAndLayoutVariants)
 {
-    const fs::path f =
-        writeText("c", "/*--------------------------------*- C++ -*---------------------*\\\n"
-                       "  =========                 |\n"
-                       "  \\\\      /  F ield         | OpenFOAM banner\n"
-                       "\\*---------------------------------------------------------------*/\n"
-                       "FoamFile // the header\n"
-                       "{\n"
-                       "    version 2.0; /* inline */ format ascii;\n"
-                       "    class vectorField; // trailing\n"
-                       "    location \"0\";\n"
-                       "    object c;\n"
-                       "}\n"
-                       "// * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
-                       "\n"
-                       "2 // size\n"
-                       "(\n"
-                       "  ( 1 /* x */ -2.5e-3\t+3 ) // first\r\n"
-                       "/* a comment\n   over lines */ (4 5 6)\n"
-                       ")\n"
-                       "\n"
-                       "// ************************************************************* //\n");
+    const fs::path f = writeText("c", "/*--------------------------------*- C++ -*---------------------*\\\n"
+                                      "  =========                 |\n"
+                                      "  \\\\      /  F ield         | OpenFOAM banner\n"
+                                      "\\*---------------------------------------------------------------*/\n"
+                                      "FoamFile // the header\n"
+                                      "{\n"
+                                      "    version 2.0; /* inline */ format ascii;\n"
+                                      "    class vectorField; // trailing\n"
+                                      "    location \"0\";\n"
+                                      "    object c;\n"
+                                      "}\n"
+                                      "// * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
+                                      "\n"
+                                      "2 // size\n"
+                                      "(\n"
+                                      "  ( 1 /* x */ -2.5e-3\t+3 ) // first\r\n"
+                                      "/* a comment\n   over lines */ (4 5 6)\n"
+                                      ")\n"
+                                      "\n"
+                                      "// ************************************************************* //\n");
     const auto r = seep::readVectorField(f);
     ASSERT_EQ(r.size(), 2u);
     EXPECT_EQ(r[0], (Vector3{1, -2.5e-3, 3}));
@@ -302,8 +307,7 @@ TEST_F(FieldFileTest, CommentsAndLayoutVariants)
     EXPECT_EQ(seep::readScalarField(path("uniform")), (std::vector<double>(4, 2.5)));
 
     writeText("uniformVec", headerOf("vectorField") + "2{(1 2 3)}\n");
-    EXPECT_EQ(seep::readVectorField(path("uniformVec")),
-              (std::vector<Vector3>(2, Vector3{1, 2, 3})));
+    EXPECT_EQ(seep::readVectorField(path("uniformVec")), (std::vector<Vector3>(2, Vector3{1, 2, 3})));
 }
 
 TEST_F(FieldFileTest, ErrorWrongClass)
@@ -354,8 +358,7 @@ TEST_F(FieldFileTest, ErrorBadNumber)
     expectInputError([&] { seep::readVectorField(path("word")); }, path("word"), 11);
 
     writeText("twoComponents", headerOf("vectorField") + "1\n(\n(1 2)\n)\n");
-    expectInputError([&] { seep::readVectorField(path("twoComponents")); }, path("twoComponents"),
-                     11);
+    expectInputError([&] { seep::readVectorField(path("twoComponents")); }, path("twoComponents"), 11);
 
     writeText("fraction", headerOf("labelField") + "1\n(\n1.5\n)\n");
     expectInputError([&] { seep::readLabelField(path("fraction")); }, path("fraction"), 11);
@@ -398,10 +401,13 @@ TEST_F(FieldFileTest, ErrorOtherMalformedInput)
 TEST_F(FieldFileTest, ErrorMissingFile)
 {
     const fs::path f = path("0/doesNotExist");
-    try {
+    try
+    {
         seep::readVectorField(f);
         FAIL() << "no exception";
-    } catch (const seep::InputError& e) {
+    }
+    catch (const seep::InputError& e)
+    {
         EXPECT_EQ(e.file(), f.string());
         EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos);
     }
@@ -473,7 +479,8 @@ struct Sample
 
     explicit Sample(std::size_t n, double shift = 0.0)
     {
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = 0; i < n; ++i)
+        {
             x.push_back({i + shift, 0.5 * i, -1.0 * i});
             p.push_back(1.0 / (i + 1) + shift);
             U.push_back({std::sqrt(double(i)), 1e-300, -3.0});
@@ -500,18 +507,21 @@ std::vector<std::pair<double, std::string>> parsePvd(const fs::path& pvd)
     EXPECT_EQ(parser->Parse(), 1) << pvd;
     std::vector<std::pair<double, std::string>> entries;
     vtkXMLDataElement* root = parser->GetRootElement();
-    if (!root) {
+    if (!root)
+    {
         ADD_FAILURE() << "no root element in " << pvd;
         return entries;
     }
     EXPECT_STREQ(root->GetName(), "VTKFile");
     EXPECT_STREQ(root->GetAttribute("type"), "Collection");
     vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
-    if (!collection) {
+    if (!collection)
+    {
         ADD_FAILURE() << "no Collection element in " << pvd;
         return entries;
     }
-    for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i) {
+    for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i)
+    {
         vtkXMLDataElement* ds = collection->GetNestedElement(i);
         EXPECT_STREQ(ds->GetName(), "DataSet");
         double t = 0;
@@ -539,7 +549,8 @@ TEST_F(FieldFileTest, VtpRoundTripWithVtkReader)
     ASSERT_EQ(poly->GetNumberOfPoints(), 7);
     EXPECT_EQ(poly->GetNumberOfVerts(), 7);
     EXPECT_EQ(poly->GetNumberOfCells(), 7);
-    for (vtkIdType i = 0; i < 7; ++i) {
+    for (vtkIdType i = 0; i < 7; ++i)
+    {
         double x[3];
         poly->GetPoint(i, x);
         for (int k = 0; k < 3; ++k) EXPECT_EQ(x[k], s.x[i][k]);
@@ -555,9 +566,9 @@ TEST_F(FieldFileTest, VtpRoundTripWithVtkReader)
     EXPECT_EQ(id->GetNumberOfComponents(), 1);
     EXPECT_EQ(p->GetDataType(), VTK_DOUBLE);
     EXPECT_EQ(U->GetDataType(), VTK_DOUBLE);
-    EXPECT_TRUE(id->GetDataType() == VTK_LONG_LONG || id->GetDataType() == VTK_LONG)
-        << id->GetDataTypeAsString();
-    for (vtkIdType i = 0; i < 7; ++i) {
+    EXPECT_TRUE(id->GetDataType() == VTK_LONG_LONG || id->GetDataType() == VTK_LONG) << id->GetDataTypeAsString();
+    for (vtkIdType i = 0; i < 7; ++i)
+    {
         EXPECT_EQ(p->GetComponent(i, 0), s.p[i]);
         for (int k = 0; k < 3; ++k) EXPECT_EQ(U->GetComponent(i, k), s.U[i][k]);
         EXPECT_EQ(static_cast<long>(id->GetVariantValue(i).ToLongLong()), s.id[i]);
@@ -568,7 +579,8 @@ TEST_F(FieldFileTest, VtpManyBlocksWithVtkReader)
 {
     // Arrays over several 32 KiB compression blocks: 4096 scalars fill exactly one block (no
     // partial last block), 4096 vectors three; 5000 leave partial blocks.
-    for (std::size_t n : {std::size_t(4096), std::size_t(5000)}) {
+    for (std::size_t n : {std::size_t(4096), std::size_t(5000)})
+    {
         const Sample s(n, 0.25);
         const fs::path f = path("VTK/many" + std::to_string(n) + ".vtp");
         seep::writeVtp(f, s.data());
@@ -581,7 +593,8 @@ TEST_F(FieldFileTest, VtpManyBlocksWithVtkReader)
         vtkDataArray* id = poly->GetPointData()->GetArray("id");
         ASSERT_TRUE(p && U && id);
         std::size_t wrong = 0;
-        for (vtkIdType i = 0; i < vtkIdType(n); ++i) {
+        for (vtkIdType i = 0; i < vtkIdType(n); ++i)
+        {
             double x[3];
             poly->GetPoint(i, x);
             for (int k = 0; k < 3; ++k) wrong += x[k] != s.x[i][k] || U->GetComponent(i, k) != s.U[i][k];
@@ -642,9 +655,8 @@ TEST_F(FieldFileTest, VtkSeriesWritesCollection)
     const double times[] = {0.0, 0.5, 0.1 + 0.2 + 0.7};
     for (int i = 0; i < 3; ++i) series.add(times[i], Sample(4 + i, i).data());
 
-    EXPECT_EQ(listing(vtkDir),
-              (std::vector<std::string>{"particles.pvd", "particles_000000.vtp",
-                                        "particles_000001.vtp", "particles_000002.vtp"}));
+    EXPECT_EQ(listing(vtkDir), (std::vector<std::string>{"particles.pvd", "particles_000000.vtp",
+                                                         "particles_000001.vtp", "particles_000002.vtp"}));
     const std::string text = readText(series.pvdFile());
     EXPECT_EQ(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\"", 0), 0u) << text;
     EXPECT_NE(text.find("<DataSet timestep=\"0.5\" group=\"\" part=\"0\" "
@@ -654,7 +666,8 @@ TEST_F(FieldFileTest, VtkSeriesWritesCollection)
 
     const auto entries = parsePvd(series.pvdFile());
     ASSERT_EQ(entries.size(), 3u);
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3; ++i)
+    {
         EXPECT_EQ(entries[i].first, times[i]); // exact: written with round-trip precision
         auto poly = readVtp(vtkDir / entries[i].second);
         ASSERT_TRUE(poly);
@@ -722,19 +735,20 @@ TEST_F(FieldFileTest, VtkSeriesRestartKeepsEarlierEntries)
         ASSERT_EQ(entries.size(), 1u);
         EXPECT_EQ(entries[0].second, "q_000000.vtp");
     }
-    for (const auto& name : listing(vtkDir))
-        EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+    for (const auto& name : listing(vtkDir)) EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
 }
 
 TEST_F(FieldFileTest, VtkSeriesRejectsBrokenCollection)
 {
-    writeText("VTK/p.pvd",
-              "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n<Collection>\n"
-              "<DataSet timestep=\"abc\" file=\"p_000000.vtp\"/>\n</Collection>\n</VTKFile>\n");
-    try {
+    writeText("VTK/p.pvd", "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n<Collection>\n"
+                           "<DataSet timestep=\"abc\" file=\"p_000000.vtp\"/>\n</Collection>\n</VTKFile>\n");
+    try
+    {
         seep::VtkSeries series(path("VTK"), "p", 1.0);
         FAIL() << "no exception";
-    } catch (const seep::InputError& e) {
+    }
+    catch (const seep::InputError& e)
+    {
         EXPECT_EQ(e.file(), path("VTK/p.pvd").string());
         EXPECT_EQ(e.line(), 4);
     }

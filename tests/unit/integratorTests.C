@@ -90,8 +90,8 @@ TEST(VerletIntegrator, SecondOrderWithoutEulerSteps)
 {
     // one period of the oscillator at 100 and 200 steps: halving dt quarters the error
     const auto e = [](int steps) {
-        const auto sys = verletRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 1 << 30, steps,
-                                   [&](int) { return 1.0 / steps; });
+        const auto sys =
+            verletRun(spring, Vec<2>(1, 0), Vec<2>(0, 0), 1 << 30, steps, [&](int) { return 1.0 / steps; });
         return oscillatorError(sys, 1.0);
     };
     const double ratio = e(100) / e(200);

@@ -2,8 +2,8 @@
 // in docs/model.md).
 #include "DragLaw.H"
 #include "EquationOfState.H"
-#include "Kernel.H"
 #include "FluidForces.H"
+#include "Kernel.H"
 #include "OpenBoundaryState.H"
 #include "SoilCoupling.H"
 
@@ -21,14 +21,16 @@ TEST(EquationOfState, TaitRoundTripAndSoundSpeed)
     eos.gamma = 7.0;
     EXPECT_DOUBLE_EQ(eos.B(), 1000.0 * 100.0 * 100.0 / 7.0);
     EXPECT_DOUBLE_EQ(eos.pressure(1000.0), 0.0);
-    for (double p : {-1e4, 0.0, 1e3, 9.81e4, 5e5}) EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-9 * (1e3 + std::abs(p)));
+    for (double p : {-1e4, 0.0, 1e3, 9.81e4, 5e5})
+        EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-9 * (1e3 + std::abs(p)));
     // c^2 = dp/drho
     const double rho = 1010.0, e = 1e-4;
     const double dpdrho = (eos.pressure(rho + e) - eos.pressure(rho - e)) / (2 * e);
     EXPECT_NEAR(eos.soundSpeed(rho), std::sqrt(dpdrho), 1e-6);
     // 10 m of water at c0 = 100 m/s: (1 + gamma g H / c0^2)^(1/gamma) - 1 = 0.9533 % (to first
     // order rho0 g H / (B gamma) = 0.981 %)
-    EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, std::pow(1.0 + 7.0 * 98.1 / 1e4, 1.0 / 7.0) - 1.0, 1e-12);
+    EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, std::pow(1.0 + 7.0 * 98.1 / 1e4, 1.0 / 7.0) - 1.0,
+                1e-12);
     EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, 0.009533, 1e-6);
 }
 
@@ -38,7 +40,7 @@ TEST(DragLaw, PaperNumbers)
     const double k = kozenyCarman(0.5, 0.01);
     EXPECT_NEAR(k, 3.3333e-7, 1e-11);
     EXPECT_NEAR(ergunBeta(k, 0.5), 700.0, 0.5);
-    EXPECT_NEAR(1e-3 / 1000.0 / k, 3.0, 1e-9);       // nu/k
+    EXPECT_NEAR(1e-3 / 1000.0 / k, 3.0, 1e-9);          // nu/k
     EXPECT_NEAR(k * 1000.0 * 9.81 / 1e-3, 3.27, 0.005); // K = k rho g / mu
     // unit gradient: Ergun Darcy velocity 0.116 m/s
     DragCoefficients c{1e-3 / k, ergunBeta(k, 0.5)};
@@ -213,7 +215,8 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
     schemes.delta = 0.1;
     schemes.artificialAlpha = 0.02;
     sys.constants.mu = 1e-3;
-    const auto forces = FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, sys.constants.eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
+    const auto forces =
+        FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, sys.constants.eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
     sys.setUpCellLists(kernel.support());
     sys.fluidCells.build(sys.fluid.x);
     forces(sys);
@@ -226,9 +229,9 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
         EXPECT_NEAR(dvdt[0], fused[0], 1e-6 * fused.norm());
         EXPECT_NEAR(dvdt[1], fused[1], 1e-6 * fused.norm());
         // every term of the list is on, each part has its label
-        for (const char* label : {"continuity (water)", "continuity (walls)", "density diffusion",
-                                  "pressure gradient (water)", "pressure gradient (walls)", "laminar viscosity",
-                                  "artificial viscosity", "gravity", "wall limiter"})
+        for (const char* label :
+             {"continuity (water)", "continuity (walls)", "density diffusion", "pressure gradient (water)",
+              "pressure gradient (walls)", "laminar viscosity", "artificial viscosity", "gravity", "wall limiter"})
             EXPECT_NE(t.find(label), nullptr) << label;
         ASSERT_EQ(t.parts.size(), 9u);
         EXPECT_NE(t.find("laminar viscosity")->dvdt.norm(), 0.0);
@@ -240,4 +243,62 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
             EXPECT_NE(t.find("pressure gradient (walls)")->dvdt.norm(), 0.0);
         }
     }
+}
+
+// A pair term is one type, here in this file, and the list of terms it joins: the pass adds
+// it on the neighbour sets it names, and explain() reports it under its name.
+namespace {
+
+struct WaterNeighbourCount // adds 1 to dv/dt along x for every water neighbour within the support
+{
+    static constexpr const char* name = "water neighbour count";
+    static constexpr RateSlot slot = RateSlot::acceleration;
+    static constexpr unsigned actsOn = water;
+    static constexpr bool splitBySet = false;
+    static constexpr const char* keyword = nullptr;
+    static WaterNeighbourCount make(const TermContext&) { return {}; }
+    static constexpr bool active() { return true; }
+    template<int D>
+    void add(const Pair<D>&, Rates<D>& R) const
+    {
+        R.dvdt[0] += 1.0;
+    }
+};
+
+} // namespace
+
+TEST(FusedPass, ANewTermIsOneTypeInTheList)
+{
+    System<2> sys;
+    sys.dp = 0.1;
+    sys.h = 0.15;
+    long id = 0;
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i)
+            sys.fluid.add(Vec<2>((i + 0.5) * 0.1, (j + 0.5) * 0.1), Vec<2>::Zero(), 1000.0, 0.0, 10.0, Kind::fluid,
+                          id++);
+    sys.fluid.use({false, false});
+    sys.domainMin = Vec<2>(-1, -1);
+    sys.domainMax = Vec<2>(2, 2);
+    const WendlandC6<2> kernel(sys.h);
+    const SchemeSettings schemes;
+    using Terms = std::tuple<Continuity, PressureGradient, WaterNeighbourCount>;
+    const auto forces =
+        FluidForces<2, WendlandC6<2>, Terms>::make(kernel, {schemes, sys.h, sys.constants.eos, 1e-3, Vec<3>::Zero()});
+    sys.setUpCellLists(kernel.support());
+    sys.fluidCells.build(sys.fluid.x);
+    forces(sys);
+    // the centre particle of the 5 x 5 block sees the 24 others (the corners 2.83 dp away, within 2h = 3 dp)
+    const int centre = 12;
+    int neighbours = 0;
+    for (std::size_t b = 0; b < sys.fluid.size(); ++b)
+        if (int(b) != centre && (sys.fluid.x[b] - sys.fluid.x[centre]).norm() < kernel.support()) ++neighbours;
+    EXPECT_EQ(neighbours, 24); // the 5 x 5 block holds 24 others, all within reach
+    // at rest, without pressure: the new term is the whole acceleration
+    EXPECT_FLOAT_EQ(sys.fluid.dvdt[centre][0], float(neighbours));
+    const RateBreakdown<2> t = forces.explain(sys, centre);
+    ASSERT_NE(t.find("water neighbour count"), nullptr);
+    EXPECT_EQ(t.find("water neighbour count")->dvdt[0], double(neighbours));
+    EXPECT_NE(t.find("continuity (water)"), nullptr);
+    EXPECT_EQ(t.find("density diffusion"), nullptr); // not in this list
 }

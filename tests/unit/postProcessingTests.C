@@ -74,10 +74,12 @@ TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
               "(x from -0.25 to 4.25, y from -0.65 to 1.25): it would never sample water");
     // on the edge of the water's box, within the support: accepted
     EXPECT_EQ(make("probes { type probes; fields (p); probeLocations ((4.1 0.5 0)); }").size(), 1u);
-    EXPECT_NE(errorOf("probes { type probes; fields (p); probeLocations ((1 -2 0)); }").find("probe 0 at (1 -2 0) lies "
-                                                                                           "outside"),
+    EXPECT_NE(errorOf("probes { type probes; fields (p); probeLocations ((1 -2 0)); }")
+                  .find("probe 0 at (1 -2 0) lies "
+                        "outside"),
               std::string::npos);
-    EXPECT_NE(errorOf("q { type sectionFlow; sections (1 -3); }").find("section x = -3 lies outside"), std::string::npos);
+    EXPECT_NE(errorOf("q { type sectionFlow; sections (1 -3); }").find("section x = -3 lies outside"),
+              std::string::npos);
     EXPECT_NE(errorOf("s { type freeSurface; xRange (5 6); }").find("keyword 'xRange': xRange (5"), std::string::npos);
 
     testing::internal::CaptureStderr();
@@ -87,4 +89,44 @@ TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
                             "every particle of the case"),
               std::string::npos)
         << warnings;
+}
+
+// A function object is one type and its registration line, here in this file: controlDict
+// selects it by its name, its constructor checks its own entries, and an unknown type's error
+// lists every registered one.
+namespace {
+
+class WaterCount final : public FunctionObject<2>
+{
+public:
+    explicit WaterCount(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a)
+    {
+        a.dict.checkKeywords({"type", "writeInterval", "writeControl"});
+        counted = long(a.sys.fluid.size());
+    }
+    void write(double, const System<2>&, const RateEvaluator<2>&) override {}
+    long counted = 0;
+};
+
+} // namespace
+
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, testWaterCount, makeFunctionObject<WaterCount>)
+
+TEST(FunctionObjects, ANewTypeIsOneClassAndOneRegistration)
+{
+    const System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; });
+    const auto make = [&](const std::string& text) {
+        return makeFunctionObjects(Dictionary::parse(text, "system/controlDict"), "/nonexistent", 0.0, 1.0, 6, sys);
+    };
+    const auto objects = make("n { type testWaterCount; writeInterval 0.5; }");
+    ASSERT_EQ(objects.size(), 1u);
+    const auto* count = dynamic_cast<const WaterCount*>(objects[0].get());
+    ASSERT_NE(count, nullptr);
+    EXPECT_EQ(count->counted, long(sys.fluid.size()));
+    EXPECT_EQ(count->name(), "n");
+    EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCount; bogus 1; }"); }),
+              "system/controlDict:1: unknown keyword 'bogus'; valid keywords: type, writeControl, writeInterval");
+    EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCont; }"); }),
+              "system/controlDict:1: keyword 'type': unknown value 'testWaterCont'; did you mean 'testWaterCount'? "
+              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, testWaterCount)");
 }

@@ -24,7 +24,8 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
 
     if (soil.size() != 1)
         blocks.fail("blocks", "seepPotentialFoam solves one rectangular soil block between an inlet and an "
-                              "outlet; this case has " + std::to_string(soil.size()) + " soil blocks");
+                              "outlet; this case has " +
+                                  std::to_string(soil.size()) + " soil blocks");
     const SoilBlock& dam = soil.front();
     const OpenBoundary* inlet = nullptr;
     const OpenBoundary* outlet = nullptr;
@@ -32,8 +33,9 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     {
         const OpenBoundary*& slot = o.kind == Kind::inlet ? inlet : outlet;
         if (slot)
-            failIn(o.name, "type", "seepPotentialFoam takes one inlet and one outlet; '" + slot->name + "' and '" +
-                                       o.name + "' are both " + (o.kind == Kind::inlet ? "inlets" : "outlets"));
+            failIn(o.name, "type",
+                   "seepPotentialFoam takes one inlet and one outlet; '" + slot->name + "' and '" + o.name +
+                       "' are both " + (o.kind == Kind::inlet ? "inlets" : "outlets"));
         slot = &o;
     }
     if (!inlet || !outlet)
@@ -58,11 +60,13 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     p.H2 = std::max(0.0, outlet->level - c.y0);
     if (!(p.L > 0.0)) failIn(dam.name, "box", "soil block '" + dam.name + "' has no width");
     if (!(p.H1 > p.H2))
-        failIn(inlet->name, inlet->levelTable.empty() ? "level" : "levelTable", "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
-                              ") for water to seep through the dam");
+        failIn(inlet->name, inlet->levelTable.empty() ? "level" : "levelTable",
+               "the inlet level must lie above the outlet level (" + std::to_string(outlet->level) +
+                   ") for water to seep through the dam");
     if (p.H1 > c.top + 1e-9 * c.top)
-        failIn(inlet->name, "level", "the inlet level overtops soil block '" + dam.name + "' (top at y = " +
-                              std::to_string(dam.box.upper[1]) + "): seepPotentialFoam solves seepage, not overflow");
+        failIn(inlet->name, "level",
+               "the inlet level overtops soil block '" + dam.name + "' (top at y = " +
+                   std::to_string(dam.box.upper[1]) + "): seepPotentialFoam solves seepage, not overflow");
 
     const SoilZone* zone = dam.zone;
     c.rho0 = settings.constants.eos.rho0;

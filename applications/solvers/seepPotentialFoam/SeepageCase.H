@@ -19,8 +19,8 @@ namespace seep {
 struct SeepageCase
 {
     SeepageProblem problem;
-    double x0 = 0, y0 = 0;   // the soil block's upstream face and base in case coordinates
-    double top = 0;          // the block's top above its base
+    double x0 = 0, y0 = 0; // the soil block's upstream face and base in case coordinates
+    double top = 0;        // the block's top above its base
     std::string zoneName, lawName;
     double rho0 = 1000.0, g = 9.81; // for the pressure written to head.vti
     int nx = 40, ny = 80;

@@ -8,8 +8,8 @@
 
 namespace seep {
 
-void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c, const SteadySolution& s,
-                         double rho0, double g, double seconds)
+void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c, const SteadySolution& s, double rho0,
+                         double g, double seconds)
 {
     std::filesystem::create_directories(dir);
     std::ostringstream surface;

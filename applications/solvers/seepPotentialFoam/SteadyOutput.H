@@ -11,7 +11,7 @@
 
 namespace seep {
 
-void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c, const SteadySolution& s,
-                         double rho0, double g, double seconds);
+void writeSteadySolution(const std::filesystem::path& dir, const SeepageCase& c, const SteadySolution& s, double rho0,
+                         double g, double seconds);
 
 } // namespace seep

@@ -21,18 +21,18 @@ Counts count(const System<2>& sys)
     Counts c;
     for (Kind k : sys.fluid.kind)
     {
-        if (k == Kind::fluid) ++c.fluid;
-        else if (k == Kind::inlet) ++c.inlet;
-        else ++c.outlet;
+        if (k == Kind::fluid)
+            ++c.fluid;
+        else if (k == Kind::inlet)
+            ++c.inlet;
+        else
+            ++c.outlet;
     }
     return c;
 }
 
 // Every particle, as DualSPHysics counts them for particle-steps.
-double allParticles(const System<2>& sys)
-{
-    return double(sys.fluid.size() + sys.wall.size() + sys.soil.size());
-}
+double allParticles(const System<2>& sys) { return double(sys.fluid.size() + sys.wall.size() + sys.soil.size()); }
 
 } // namespace
 
@@ -77,8 +77,8 @@ void RunLog::advanced(double time, const System<2>& sys)
     const double done = (time - start_) / (end_ - start_);
     const double elapsed = clockTime();
     const double left = done > 0.0 ? elapsed * (1.0 - done) / done : 0.0;
-    std::fprintf(stderr, "\r  t = %.4g / %.4g s  %5.1f %%  elapsed %.0f s  left ~%.0f s   ", time, end_,
-                 100.0 * done, elapsed, left);
+    std::fprintf(stderr, "\r  t = %.4g / %.4g s  %5.1f %%  elapsed %.0f s  left ~%.0f s   ", time, end_, 100.0 * done,
+                 elapsed, left);
     std::fflush(stderr);
 }
 
@@ -95,14 +95,14 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakBytes = 1024.0 * double(usage.ru_maxrss); // kB on Linux
-        std::cout << std::setprecision(3) << "Performance: " << steps_ << " steps, "
-                  << particleSteps_ / wall * 1e-6 << " million particle-steps/s (" << evaluationsPerStep_
-                  << " rate evaluation" << (evaluationsPerStep_ > 1 ? "s" : "") << " a step), "
-                  << std::lround(wall / double(steps_) * 1e6) << " us a step, " << omp_get_max_threads() << " thread"
-                  << (omp_get_max_threads() > 1 ? "s" : "") << "; peak memory " << peakBytes / 1048576.0
-                  << " MB, " << std::lround(peakBytes / allParticles(sys)) << " bytes a particle\n"
-                  << "Output: " << writes_ << " write" << (writes_ == 1 ? "" : "s") << " in " << writeSeconds_
-                  << " s, " << 100.0 * writeSeconds_ / wall << " % of the wall time\n";
+        std::cout << std::setprecision(3) << "Performance: " << steps_ << " steps, " << particleSteps_ / wall * 1e-6
+                  << " million particle-steps/s (" << evaluationsPerStep_ << " rate evaluation"
+                  << (evaluationsPerStep_ > 1 ? "s" : "") << " a step), " << std::lround(wall / double(steps_) * 1e6)
+                  << " us a step, " << omp_get_max_threads() << " thread" << (omp_get_max_threads() > 1 ? "s" : "")
+                  << "; peak memory " << peakBytes / 1048576.0 << " MB, " << std::lround(peakBytes / allParticles(sys))
+                  << " bytes a particle\n"
+                  << "Output: " << writes_ << " write" << (writes_ == 1 ? "" : "s") << " in " << writeSeconds_ << " s, "
+                  << 100.0 * writeSeconds_ / wall << " % of the wall time\n";
     }
     std::cout << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\nEnd\n"

@@ -85,8 +85,8 @@ void SolverCase::setUp()
     startStep_ = step;
     rates = makeRateEvaluator(settings.schemes, sys);
     sys.setUpCellLists(rates->support());
-    functions = makeFunctionObjects(controls.functions, caseDir, time, controls.writeInterval,
-                                    controls.timePrecision, sys);
+    functions =
+        makeFunctionObjects(controls.functions, caseDir, time, controls.writeInterval, controls.timePrecision, sys);
 }
 
 double SolverCase::nextWriteTime() const

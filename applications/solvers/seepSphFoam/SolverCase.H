@@ -35,10 +35,10 @@ public:
     std::unique_ptr<RateEvaluator<2>> rates;
     std::vector<std::unique_ptr<FunctionObject<2>>> functions;
 
-    double time = 0.0;     // current simulated time
-    long step = 0;         // steps since the run's first start
+    double time = 0.0; // current simulated time
+    long step = 0;     // steps since the run's first start
     double lastDeltaT = 0.0;
-    std::string startName; // the time directory the run started from
+    std::string startName;      // the time directory the run started from
     bool oldTimeFields = false; // it holds the Verlet scheme's step before (U_0, rho_0, ...)
 
     // Output: the time directory, the VTK frame and the purge of old directories.
@@ -59,7 +59,7 @@ private:
     std::optional<VtkSeries> vtk_;
     long startStep_ = 0;
     std::vector<std::string> zoneNames() const; // of constant/porousProperties, as time directories index them
-    void setUp(); // the rates, the neighbour grids and the function objects, once sys is built
+    void setUp();                      // the rates, the neighbour grids and the function objects, once sys is built
     std::vector<std::string> written_; // time directories written by this run (for purgeWrite)
 };
 

@@ -67,11 +67,10 @@ bool SteadyState::reached(double time, System<2>& sys, const RateEvaluator<2>& r
     const bool dischargeSteady = spread <= criteria_.discharge && change <= criteria_.discharge;
     passed_ = !first && dischargeSteady && moved <= criteria_.surface ? passed_ + 1 : 0;
 
-    log << std::setprecision(4) << "Steady-state check at Time = " << time << ": discharge " << q[0] << ' '
-        << q[1] << ' ' << q[2] << " m2/s at x = " << sections_[0] << ' ' << sections_[1] << ' ' << sections_[2]
-        << " (spread " << 100.0 * spread << " %, change "
-        << (first ? std::string("-") : std::to_string(100.0 * change)) << " %; tolerance "
-        << 100.0 * criteria_.discharge << " %), surface moved "
+    log << std::setprecision(4) << "Steady-state check at Time = " << time << ": discharge " << q[0] << ' ' << q[1]
+        << ' ' << q[2] << " m2/s at x = " << sections_[0] << ' ' << sections_[1] << ' ' << sections_[2] << " (spread "
+        << 100.0 * spread << " %, change " << (first ? std::string("-") : std::to_string(100.0 * change))
+        << " %; tolerance " << 100.0 * criteria_.discharge << " %), surface moved "
         << (first ? std::string("-") : std::to_string(moved)) << " m RMS (tolerance " << criteria_.surface
         << " m): " << passed_ << " of " << criteria_.checks << "\n\n"
         << std::setprecision(6);

@@ -18,8 +18,7 @@ class TimeStepper
 {
 public:
     explicit TimeStepper(const SolverCase& c)
-        : laminar_(c.settings.schemes.laminarViscosity),
-          exactDrag_(c.settings.schemes.drag == DragIntegration::exact),
+        : laminar_(c.settings.schemes.laminarViscosity), exactDrag_(c.settings.schemes.drag == DragIntegration::exact),
           symplectic_(c.settings.schemes.timeScheme == TimeScheme::symplectic),
           verlet_(c.oldTimeFields ? VerletIntegrator<2>(c.settings.schemes.verletSteps, c.step, c.lastDeltaT)
                                   : VerletIntegrator<2>(c.settings.schemes.verletSteps))

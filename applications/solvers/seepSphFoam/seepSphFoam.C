@@ -27,10 +27,7 @@ namespace {
 
 // SIGINT or SIGTERM: finish the step, write it, stop (OpenFOAM's writeNow habit).
 volatile std::sig_atomic_t stopSignal = 0;
-extern "C" void requestStop(int signal)
-{
-    stopSignal = signal;
-}
+extern "C" void requestStop(int signal) { stopSignal = signal; }
 
 // A run that would take weeks is more likely a mistake (endTime in ms, dp a tenth of what was
 // meant) than a plan: warned after the first step, from its time step and the measured cost of a
@@ -97,7 +94,8 @@ int dryRun(SolverCase& c)
 
 int run(const Arguments& args)
 {
-    SolverCase c(args.caseDir, args.dryRun ? SolverCase::Start::blocksIfNoTimeDirectory : SolverCase::Start::timeDirectory);
+    SolverCase c(args.caseDir,
+                 args.dryRun ? SolverCase::Start::blocksIfNoTimeDirectory : SolverCase::Start::timeDirectory);
     if (args.dryRun) return dryRun(c);
     System<2>& sys = c.sys;
     const auto& controls = c.controls;
@@ -105,8 +103,8 @@ int run(const Arguments& args)
     std::optional<SteadyState> steady;
     if (controls.stopAt == StopAt::steadyState) steady.emplace(controls.steadyState, c.time, sys);
 
-    std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, "
-              << sys.wall.size() << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
+    std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, " << sys.wall.size()
+              << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
               << " m, c0 = " << sys.constants.eos.c0 << " m/s\n\n";
     RunLog log(c.time, controls.endTime, stepper.evaluationsPerStep());
     if (c.step == 0)
@@ -130,8 +128,9 @@ int run(const Arguments& args)
             const auto dir = c.writeDivergence();
             std::ostringstream at;
             at << "at Time = " << std::setprecision(9) << c.time << ", ";
-            std::cout << "Diverged at Time = " << c.time << ": the state at the start of the last step (Time = "
-                      << c.time - c.lastDeltaT << ") and the failing one are in " << dir.string()
+            std::cout << "Diverged at Time = " << c.time
+                      << ": the state at the start of the last step (Time = " << c.time - c.lastDeltaT
+                      << ") and the failing one are in " << dir.string()
                       << " (time directories, lastGood.vtp, failing.vtp)\n\n";
             throw DivergenceError(at.str() + e.what(), e.index());
         }
@@ -164,24 +163,24 @@ int run(const Arguments& args)
 
 int main(int argc, char** argv)
 {
-    return runApplicationMain(argc, argv, "seepSphFoam",
-                              "Transient free-surface seepage through fixed saturated soil with SPH.\n"
-                              "Reads system/, constant/ and the start time directory of the case.\n"
-                              "-dryRun: read and check everything, build the particles (from\n"
-                              "system/blockParticlesDict if there is no time directory yet), time a few\n"
-                              "steps in memory, print the particle counts, memory, first time step and\n"
-                              "its limit, and the estimated run time; write nothing.",
-                              [](const Arguments& args) {
-                                  try
-                                  {
-                                      return run(args);
-                                  }
-                                  catch (const DivergenceError& e)
-                                  {
-                                      std::cerr << "\n--> seepSph FATAL ERROR: the solution diverged:\n    "
-                                                << e.what() << "\n\n";
-                                      return 2;
-                                  }
-                              },
-                              "", true);
+    return runApplicationMain(
+        argc, argv, "seepSphFoam",
+        "Transient free-surface seepage through fixed saturated soil with SPH.\n"
+        "Reads system/, constant/ and the start time directory of the case.\n"
+        "-dryRun: read and check everything, build the particles (from\n"
+        "system/blockParticlesDict if there is no time directory yet), time a few\n"
+        "steps in memory, print the particle counts, memory, first time step and\n"
+        "its limit, and the estimated run time; write nothing.",
+        [](const Arguments& args) {
+            try
+            {
+                return run(args);
+            }
+            catch (const DivergenceError& e)
+            {
+                std::cerr << "\n--> seepSph FATAL ERROR: the solution diverged:\n    " << e.what() << "\n\n";
+                return 2;
+            }
+        },
+        "", true);
 }

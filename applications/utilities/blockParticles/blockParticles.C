@@ -29,8 +29,8 @@ int main(int argc, char** argv)
 
             std::map<long, long> count;
             for (long t : table.type) ++count[t];
-            std::cout << "Particles written to " << (dir / "0").string() << " with dp = "
-                      << readParticleBlocks(blocks, settings).dp << " m:\n";
+            std::cout << "Particles written to " << (dir / "0").string()
+                      << " with dp = " << readParticleBlocks(blocks, settings).dp << " m:\n";
             for (int t = 0; t < kindCount; ++t) std::cout << "    " << kindNames[t] << ' ' << count[t] << '\n';
             std::cout << "    total " << table.size() << "\n\nEnd\n";
             return 0;

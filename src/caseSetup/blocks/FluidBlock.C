@@ -57,8 +57,8 @@ void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& bui
     const double L = s.nx * s.hx, tol = 1e-9 * std::max(1.0, L);
     if (box.lower[0] < f.x0 - tol || box.upper[0] > f.x0 + L + tol || box.lower[1] < f.y0 - tol)
         b.fail("box", "the box must lie within the soil block that seepPotentialFoam solved (x from " +
-                          std::to_string(f.x0) + " to " + std::to_string(f.x0 + L) + ", above y = " +
-                          std::to_string(f.y0) + ")");
+                          std::to_string(f.x0) + " to " + std::to_string(f.x0 + L) +
+                          ", above y = " + std::to_string(f.y0) + ")");
     const auto& eos = build.settings.constants.eos;
     const double g = build.settings.g.norm();
     const double dp = build.dp;

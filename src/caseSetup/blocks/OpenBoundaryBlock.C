@@ -98,7 +98,9 @@ private:
 
 } // namespace
 
-SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, inlet, [] { return std::make_unique<OpenBoundaryBlock>(Kind::inlet); })
-SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, outlet, [] { return std::make_unique<OpenBoundaryBlock>(Kind::outlet); })
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, inlet,
+                                     [] { return std::make_unique<OpenBoundaryBlock>(Kind::inlet); })
+SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(BlockTypeTable, outlet,
+                                     [] { return std::make_unique<OpenBoundaryBlock>(Kind::outlet); })
 
 } // namespace seep

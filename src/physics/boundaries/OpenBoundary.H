@@ -45,8 +45,8 @@ struct OpenBoundary
     double level = 0.0;     // free-surface height held (y) now
     // (time, level) pairs when the level varies: linear between them, constant beyond the ends
     std::vector<std::pair<double, double>> levelTable;
-    double base = 0.0;      // y of the bottom of the buffer
-    double top = 0.0;       // y above which the buffer holds no particles (a lid), >= base
+    double base = 0.0; // y of the bottom of the buffer
+    double top = 0.0;  // y above which the buffer holds no particles (a lid), >= base
     int layers = 4;
     double dp = 0.1;
 
@@ -87,12 +87,12 @@ struct OpenBoundary
 // removed there, and the particle counts.
 struct BoundaryCounters
 {
-    double volumeIn = 0.0;  // through inlet planes, positive into the domain
-    double volumeOut = 0.0; // through outlet planes, positive out of the domain
-    long emitted = 0;       // buffer particles that became water
-    long removed = 0;       // buffer particles that left the buffer's far end
-    long lost = 0;          // water particles that left the domain box elsewhere
-    long intoWalls = 0;     // water particles found inside a wall that could not be put back (removed)
+    double volumeIn = 0.0;   // through inlet planes, positive into the domain
+    double volumeOut = 0.0;  // through outlet planes, positive out of the domain
+    long emitted = 0;        // buffer particles that became water
+    long removed = 0;        // buffer particles that left the buffer's far end
+    long lost = 0;           // water particles that left the domain box elsewhere
+    long intoWalls = 0;      // water particles found inside a wall that could not be put back (removed)
     long keptOutOfWalls = 0; // water particles put back on a wall's face (WallContact.H)
 };
 

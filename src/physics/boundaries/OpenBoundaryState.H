@@ -180,8 +180,11 @@ void exchangeWithBuffers(System<D>& sys)
         else
             switch (keepOutOfWalls(sys, std::size_t(i)))
             {
-            case WallContact::none: break;
-            case WallContact::putBack: ++putBack; break;
+            case WallContact::none:
+                break;
+            case WallContact::putBack:
+                ++putBack;
+                break;
             case WallContact::inside:
                 remove[i] = 1;
                 ++intoWalls;

@@ -163,8 +163,7 @@ struct FluidForces
             Rates<D> R;
             double drhodtWater = 0.0;
             const bool seen = visitPairs(
-                sys, a,
-                [&](const Pair<D>& P, const auto& set) { addTerms<std::decay_t<decltype(set)>>(P, R); },
+                sys, a, [&](const Pair<D>& P, const auto& set) { addTerms<std::decay_t<decltype(set)>>(P, R); },
                 [&](const auto& set) {
                     if constexpr (std::decay_t<decltype(set)>::bit == water) drhodtWater = R.drhodt + R.diffusion;
                 });
@@ -255,9 +254,8 @@ private:
     template<class F>
     static void forEachSet(F&& f)
     {
-        forEachIndex<std::tuple_size_v<NeighbourSets<D>>>([&](auto i) {
-            f(i, TypeTag<std::tuple_element_t<decltype(i)::value, NeighbourSets<D>>>{});
-        });
+        forEachIndex<std::tuple_size_v<NeighbourSets<D>>>(
+            [&](auto i) { f(i, TypeTag<std::tuple_element_t<decltype(i)::value, NeighbourSets<D>>>{}); });
     }
     template<std::size_t N, class F>
     static void forEachIndex(F&& f)

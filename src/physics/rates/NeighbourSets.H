@@ -81,8 +81,8 @@ struct WallNeighbours
     const std::vector<Vec<D>>& vNoSlip;
 
     explicit WallNeighbours(const System<D>& sys)
-        : cells(sys.wallCells), x(sys.wall.x), mass(sys.wall.mass), rho(sys.wall.rho), p(sys.wall.p),
-          v(sys.wall.v), vNoSlip(sys.wall.vNoSlip)
+        : cells(sys.wallCells), x(sys.wall.x), mass(sys.wall.mass), rho(sys.wall.rho), p(sys.wall.p), v(sys.wall.v),
+          vNoSlip(sys.wall.vNoSlip)
     {}
     const Vec<D>& viscousVelocity(int b) const { return vNoSlip[b]; }
     static void prepare(Pair<D>& P) { P.pOverRho2a = std::max(0.0, P.pOverRho2a); }

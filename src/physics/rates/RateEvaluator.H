@@ -46,9 +46,7 @@ template<int D, class Kernel>
 class RateEvaluatorFor final : public RateEvaluator<D>
 {
 public:
-    RateEvaluatorFor(FluidForces<D, Kernel> forces, bool explicitDrag)
-        : forces_(forces), explicitDrag_(explicitDrag)
-    {}
+    RateEvaluatorFor(FluidForces<D, Kernel> forces, bool explicitDrag) : forces_(forces), explicitDrag_(explicitDrag) {}
 
     void evaluate(System<D>& sys) const override
     {

@@ -3,7 +3,11 @@
 
 #include "Kernel.H"
 
+#include <memory>
+
 namespace seep {
+
+class Dictionary;
 
 enum class DiffusionType { none, molteniColagrossi, fourtakas };
 // symplectic: two rate evaluations per step (SymplecticIntegrator.H); verlet: one, with an Euler
@@ -21,9 +25,13 @@ struct SchemeSettings
     double delta = 0.05; // the scheme study of docs/accuracy.md (0.1 made the seepage surface sink)
     bool laminarViscosity = true;
     double artificialAlpha = 0.0; // Monaghan alpha; 0 switches the term off
-    TimeScheme timeScheme = TimeScheme::verlet; // docs/accuracy.md: the symplectic scheme's errors at 0.4-0.55 of its CPU
-    int verletSteps = 40; // DualSPHysics' VerletSteps
+    TimeScheme timeScheme =
+        TimeScheme::verlet; // docs/accuracy.md: the symplectic scheme's errors at 0.4-0.55 of its CPU
+    int verletSteps = 40;   // DualSPHysics' VerletSteps
     DragIntegration drag = DragIntegration::exact; // Verlet takes no other with a soil
+    // system/sphSchemes as read, for the pair terms that read entries of their own (terms/Term.H);
+    // null where a case is built without one (tests, benchmarks)
+    std::shared_ptr<const Dictionary> dictionary;
 };
 
 } // namespace seep

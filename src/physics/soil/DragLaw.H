@@ -31,10 +31,7 @@ inline double kozenyCarman(double porosity, double d50)
 }
 
 // Ergun's inertial coefficient beta [1/m] for intrinsic permeability k and porosity phi.
-inline double ergunBeta(double k, double porosity)
-{
-    return 1.75 / (std::sqrt(150.0 * k) * std::pow(porosity, 1.5));
-}
+inline double ergunBeta(double k, double porosity) { return 1.75 / (std::sqrt(150.0 * k) * std::pow(porosity, 1.5)); }
 
 // The two coefficients of one soil: linear mu/k [kg/(m^3 s)] and quadratic beta [1/m].
 struct DragCoefficients

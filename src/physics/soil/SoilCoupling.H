@@ -70,7 +70,8 @@ void addDrag(System<D>& sys)
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
         if (f.kind[i] == Kind::fluid)
-            f.dvdt[i] = (f.dvdt[i].template cast<double>() - dragRate(f, std::size_t(i)) * f.v[i]).template cast<float>();
+            f.dvdt[i] =
+                (f.dvdt[i].template cast<double>() - dragRate(f, std::size_t(i)) * f.v[i]).template cast<float>();
 }
 
 } // namespace seep

@@ -22,6 +22,7 @@ struct ArtificialViscosity
     static constexpr RateSlot slot = RateSlot::acceleration;
     static constexpr unsigned actsOn = water | walls;
     static constexpr bool splitBySet = false;
+    static constexpr const char* keyword = "viscosity";
 
     double alphaC0H = 0.0; // alpha c0 h
     double eta2 = 0.0;     // 0.01 h^2

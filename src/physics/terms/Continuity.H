@@ -19,6 +19,7 @@ struct Continuity
     static constexpr RateSlot slot = RateSlot::densityRate;
     static constexpr unsigned actsOn = water | walls;
     static constexpr bool splitBySet = true;
+    static constexpr const char* keyword = nullptr;
 
     static Continuity make(const TermContext&) { return {}; }
     static constexpr bool active() { return true; }

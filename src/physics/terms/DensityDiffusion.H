@@ -32,6 +32,7 @@ struct DensityDiffusion
     static constexpr RateSlot slot = RateSlot::diffusionRate;
     static constexpr unsigned actsOn = water;
     static constexpr bool splitBySet = false;
+    static constexpr const char* keyword = "densityDiffusion";
 
     bool on = false;
     double deltaHC0 = 0.0;    // delta h c0

@@ -21,6 +21,7 @@ struct LaminarViscosity
     static constexpr RateSlot slot = RateSlot::acceleration;
     static constexpr unsigned actsOn = water | walls;
     static constexpr bool splitBySet = false;
+    static constexpr const char* keyword = "viscosity";
 
     bool on = false;
     double mu = 0.0;

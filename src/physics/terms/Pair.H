@@ -25,8 +25,8 @@ struct Pair
     double Vb;                     // m_b / rho_b
     double pOverRho2a, pOverRho2b; // p / rho^2 of a and b (against walls p_a >= 0: NeighbourSets.H)
     double invRhoa;                // 1 / rho_a
-    Vec<D> vab;     // v_a - v_b with b's own velocity (continuity, artificial viscosity)
-    Vec<D> vabVisc; // v_a - v_b with the velocity b shows the viscous term (walls: no-slip)
+    Vec<D> vab;                    // v_a - v_b with b's own velocity (continuity, artificial viscosity)
+    Vec<D> vabVisc;                // v_a - v_b with the velocity b shows the viscous term (walls: no-slip)
 };
 
 // What the pair terms add up for particle a. Each term adds to one of the three.

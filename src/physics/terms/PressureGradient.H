@@ -19,6 +19,7 @@ struct PressureGradient
     static constexpr RateSlot slot = RateSlot::acceleration;
     static constexpr unsigned actsOn = water | walls;
     static constexpr bool splitBySet = true;
+    static constexpr const char* keyword = nullptr;
 
     static PressureGradient make(const TermContext&) { return {}; }
     static constexpr bool active() { return true; }

@@ -10,12 +10,17 @@ Description
                                                 // (d rho/dt, kept apart) or acceleration (dv/dt)
         static constexpr unsigned actsOn;       // the neighbour sets: water | walls
         static constexpr bool splitBySet;       // explained per set: "name (water)", "name (walls)"
+        static constexpr const char* keyword;   // its entry of system/sphSchemes (nullptr: none)
         static Term make(const TermContext&);   // its coefficients from the case
         bool active() const;                    // false: switched off in this case (run time)
         template<int D> void add(const Pair<D>&, Rates<D>&) const;
 
     A term switched off at run time costs one predictable branch a pair; only the kernel is a
     compile-time choice (RateEvaluator.H), so the pass is compiled once per kernel.
+
+    A term with settings of its own reads them in make() from its `keyword` entry of
+    system/sphSchemes (c.schemes.dictionary, null where a case is built without one: tests,
+    benchmarks); readSchemes accepts the keywords of the listed terms.
 
 Usage
     A new term is a header in terms/ and its line in the list of terms:
@@ -26,8 +31,13 @@ Usage
             static constexpr RateSlot slot = RateSlot::acceleration;
             static constexpr unsigned actsOn = water;
             static constexpr bool splitBySet = false;
-            double sigma;
-            static SurfaceTension make(const TermContext& c) { return {c.schemes.sigma}; }
+            static constexpr const char* keyword = "surfaceTension";   // surfaceTension { sigma 0.07; }
+            double sigma = 0.0;
+            static SurfaceTension make(const TermContext& c)
+            {
+                const Dictionary* d = c.schemes.dictionary.get();
+                return {d && d->found(keyword) ? d->subDict(keyword).get<double>("sigma") : 0.0};
+            }
             bool active() const { return sigma > 0.0; }
             template<int D> void add(const Pair<D>& P, Rates<D>& R) const { ... }
         };
@@ -41,6 +51,10 @@ See also
 #include "Pair.H"
 #include "SchemeSettings.H"
 
+#include <set>
+#include <string>
+#include <tuple>
+
 namespace seep {
 
 // The neighbour sets a term can act on (bits of Term::actsOn).
@@ -52,10 +66,26 @@ enum class RateSlot { densityRate, diffusionRate, acceleration };
 struct TermContext
 {
     const SchemeSettings& schemes;
-    double h;                        // smoothing length
-    const TaitEquationOfState& eos;  // rho0, c0
-    double mu;                       // dynamic viscosity
-    Vec<3> g;                        // gravity (the first D components used)
+    double h;                       // smoothing length
+    const TaitEquationOfState& eos; // rho0, c0
+    double mu;                      // dynamic viscosity
+    Vec<3> g;                       // gravity (the first D components used)
 };
+
+// The sphSchemes keywords of a list of terms (std::tuple<Terms...>).
+template<class Terms>
+std::set<std::string> termKeywords()
+{
+    std::set<std::string> k;
+    std::apply(
+        [&](auto... t) {
+            const auto add = [&](const char* w) {
+                if (w) k.insert(w);
+            };
+            (add(decltype(t)::keyword), ...);
+        },
+        Terms{});
+    return k;
+}
 
 } // namespace seep

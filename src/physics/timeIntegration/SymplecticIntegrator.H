@@ -45,8 +45,8 @@ struct SymplecticIntegrator
             f.x[i] += half * f.v[i];
             if (f.kind[i] != Kind::fluid) continue;
             const Vec<D> a = f.dvdt[i].template cast<double>();
-            f.v[i] = exactDrag ? decayingVelocity(f.v[i], a, dragRate(f, std::size_t(i)), half)
-                               : Vec<D>(f.v[i] + half * a);
+            f.v[i] =
+                exactDrag ? decayingVelocity(f.v[i], a, dragRate(f, std::size_t(i)), half) : Vec<D>(f.v[i] + half * a);
             f.rho[i] += half * double(f.drhodt[i]);
         }
     }
@@ -66,8 +66,8 @@ struct SymplecticIntegrator
             }
             const double eps = -double(f.drhodt[i]) / f.rho[i] * dt;
             const Vec<D> a = f.dvdt[i].template cast<double>();
-            f.v[i] = exactDrag ? decayingVelocity(f.v0[i], a, dragRate(f, std::size_t(i)), dt)
-                               : Vec<D>(f.v0[i] + dt * a);
+            f.v[i] =
+                exactDrag ? decayingVelocity(f.v0[i], a, dragRate(f, std::size_t(i)), dt) : Vec<D>(f.v0[i] + dt * a);
             f.x[i] = f.x0[i] + 0.5 * dt * (f.v0[i] + f.v[i]);
             f.rho[i] = f.rho0[i] * (2.0 - eps) / (2.0 + eps);
         }

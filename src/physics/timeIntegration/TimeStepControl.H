@@ -35,7 +35,6 @@ struct TimeStepChoice
     double maxSpeed = 0.0;
 };
 
-
 template<int D>
 TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& c, bool laminar, bool explicitDrag)
 {
@@ -57,8 +56,8 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
         aMax = std::max(aMax, a.norm());
         if (!std::isfinite(a.squaredNorm())) bad = i;
         if (sys.hasSoil() && explicitDrag)
-            lambdaMax = std::max(lambdaMax, f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] +
-                                                                 2.0 * f.dragQuadratic[i] * speed));
+            lambdaMax =
+                std::max(lambdaMax, f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] + 2.0 * f.dragQuadratic[i] * speed));
     }
     if (bad >= 0)
     {
@@ -83,8 +82,7 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
     };
     consider(c.courant * sys.h / std::max(cvMax, eos.c0), "courant");
     if (aMax > 0.0) consider(c.force * std::sqrt(sys.h / aMax), "force");
-    if (laminar && sys.constants.mu > 0.0)
-        consider(c.viscous * sys.h * sys.h * eos.rho0 / sys.constants.mu, "viscous");
+    if (laminar && sys.constants.mu > 0.0) consider(c.viscous * sys.h * sys.h * eos.rho0 / sys.constants.mu, "viscous");
     if (lambdaMax > 0.0) consider(c.drag / lambdaMax, "drag");
     return choice;
 }

@@ -89,8 +89,9 @@ public:
                     f.v[i] = base + tau * a;
                 }
                 const double drhodt = f.drhodt[i];
-                double rhoNew = euler ? rho + dt * drhodt
-                                      : f.rho0[i] + tau * (drhodt - double(f.drhodtDiffusion[i]) + double(f.diffusion0[i]));
+                double rhoNew =
+                    euler ? rho + dt * drhodt
+                          : f.rho0[i] + tau * (drhodt - double(f.drhodtDiffusion[i]) + double(f.diffusion0[i]));
                 // a wall relaxes water moving away from it to rho0 but not beyond (FluidForces.H);
                 // the update, not only the rate, must respect it: the base rho(n-1) may lie below
                 // rho0 where rho(n) did not
