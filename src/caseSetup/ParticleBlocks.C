@@ -48,6 +48,28 @@ void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box
     }
 }
 
+// Each buffer claims the band along x from its far end to two spacings into the domain
+// (OpenBoundary::claims); a particle in two bands would belong to two reservoirs at once.
+void checkSeparateBuffers(const std::vector<OpenBoundary>& open, const std::vector<const Dictionary*>& dicts)
+{
+    const auto band = [](const OpenBoundary& o) {
+        const double a = o.xAt(-o.depth() - 2.0 * o.dp), b = o.xAt(2.0 * o.dp);
+        return std::pair<double, double>(std::min(a, b), std::max(a, b));
+    };
+    for (std::size_t j = 0; j < open.size(); ++j)
+        for (std::size_t i = 0; i < j; ++i)
+        {
+            const auto [a0, a1] = band(open[i]);
+            const auto [b0, b1] = band(open[j]);
+            if (!(b0 < a1 && a0 < b1)) continue;
+            std::ostringstream m;
+            m << "the buffers of " << open[i].name << " and " << open[j].name << " overlap along x (x from " << a0
+              << " to " << a1 << " and from " << b0 << " to " << b1
+              << ", each buffer with two spacings on either side): water there would belong to both; move one plane";
+            dicts[j]->fail("plane", m.str());
+        }
+}
+
 } // namespace
 
 std::unique_ptr<BlockType> makeBlockType(const Dictionary& b) { return BlockTypeTable::select(b, "type")(); }
@@ -65,8 +87,20 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
 {
     ParticleBlocks pb;
     pb.dp = readSpacing(d);
-    for (const auto& [name, b] : d.getDictList("blocks"))
-        if (auto o = makeBlockType(b)->boundary(name, b, pb.dp, supportLayers(settings))) pb.boundaries.push_back(*o);
+    const int support = supportLayers(settings);
+    const auto blockList = d.getDictList("blocks");
+    std::vector<const Dictionary*> openDicts;
+    for (const auto& [name, b] : blockList)
+    {
+        const auto type = makeBlockType(b);
+        if (auto o = type->boundary(name, b, pb.dp, support))
+        {
+            pb.boundaries.push_back(*o);
+            openDicts.push_back(&b);
+        }
+        if (auto c = type->condition(name, b, pb.dp, support)) pb.conditions.push_back(c);
+    }
+    checkSeparateBuffers(pb.boundaries, openDicts);
     if (d.found("domain"))
     {
         const auto v = readCorners(d, "domain");

@@ -19,12 +19,14 @@ Usage
 #pragma once
 
 #include "BlockGeometry.H"
+#include "BoundaryCondition.H"
 #include "CaseSettings.H"
 #include "Dictionary.H"
 #include "OpenBoundary.H"
 #include "ParticleTable.H"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +35,8 @@ namespace seep {
 struct ParticleBlocks
 {
     double dp = 0.1;
-    std::vector<OpenBoundary> boundaries;
+    std::vector<OpenBoundary> boundaries; // the inlets and outlets (seepPotentialFoam reads them)
+    std::vector<std::shared_ptr<BoundaryCondition<2>>> conditions; // of every block that has one
     bool hasDomain = false;
     Box2 domain;
 };

@@ -23,7 +23,7 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     sys.g = Vec<2>(settings.g[0], settings.g[1]);
     sys.dp = blocks.dp;
     sys.h = settings.schemes.hOverDp * blocks.dp;
-    sys.boundaries = blocks.boundaries;
+    sys.conditions = blocks.conditions;
 
     // Column by column, each freed once used: the table and the sets never both exist whole.
     const std::size_t n = t.size();

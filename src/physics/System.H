@@ -2,11 +2,13 @@
 // boundaries and the neighbour lists.
 #pragma once
 
+#include "BoundaryCondition.H"
 #include "CellList.H"
 #include "EquationOfState.H"
 #include "OpenBoundary.H"
 #include "Particles.H"
 
+#include <memory>
 #include <vector>
 
 namespace seep {
@@ -23,7 +25,9 @@ struct System
     FluidParticles<D> fluid;
     WallParticles<D> wall;
     SoilParticles<D> soil;
-    std::vector<OpenBoundary> boundaries;
+    // the boundary conditions of the water, in the order of their blocks (BoundaryCondition.H);
+    // shared by copies of the system (the solver moves it, never copies it)
+    std::vector<std::shared_ptr<BoundaryCondition<D>>> conditions;
     BoundaryCounters counters;
 
     PhysicalConstants constants;
@@ -35,13 +39,13 @@ struct System
     // Box that water may not leave. Given in blockParticlesDict (`domain`), it is where the
     // case's interest ends: water beyond it is removed and counted lost. Left automatic (the
     // particles' box with margins), water beyond it escaped through a wall or was flung out:
-    // the run diverged (exchangeWithBuffers throws DivergenceError).
+    // the run diverged (exchangeAfterStep throws DivergenceError).
     Vec<D> domainMin = Vec<D>::Zero(), domainMax = Vec<D>::Zero();
     bool removeOutsideDomain = false;
 
     CellList<D> fluidCells, soilCells;
     CellList<D, 1> wallCells;
-    std::vector<char> removeFlags; // exchangeWithBuffers' work array, kept to allocate once
+    std::vector<char> removeFlags; // exchangeAfterStep' work array, kept to allocate once
 
     bool hasSoil() const { return soil.size() > 0; }
     double gravity() const { return g.norm(); }

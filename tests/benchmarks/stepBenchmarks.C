@@ -6,6 +6,7 @@
 //   build/bin/stepBenchmarks --benchmark_filter=VerletStep
 #include "DamBreakSystem.H"
 #include "Droplets.H"
+#include "Exchange.H"
 #include "ParticleOrder.H"
 #include "SymplecticIntegrator.H"
 #include "TimeStepControl.H"
@@ -92,7 +93,7 @@ void wholeStep(benchmark::State& state, TimeScheme scheme)
             SymplecticIntegrator<2>::correct(sys, dt, false);
         }
         restoreDropletDensity(sys);
-        exchangeWithBuffers(sys);
+        exchangeAfterStep(sys);
     }
     perParticleStep(state, sys.fluid.size());
 }

@@ -21,7 +21,7 @@ double measuredDischarge(const CaseRun& c)
 
 // Tolerance 5 %: the water is compressible (density varies by rho g (H1 - H2)/(rho0 c0^2)
 // = 1.2 % along the column at c0 = 20 m/s), the buffers lose part of the head across their
-// interface (2 to 3 % measured, see OpenBoundaryState.H), and the sampled section flux
+// interface (2 to 3 % measured, see OpenBoundaryCondition.H), and the sampled section flux
 // fluctuates by about 4 % from one 1 s mean to the next, so by about 2 % over 4 s.
 // Measured on 2026-12-14: Ergun -2.5 %, Darcy -4.2 % (sectionFlow from the particles' volumes and
 // velocities; delta 0.05).

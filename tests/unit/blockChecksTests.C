@@ -199,3 +199,22 @@ TEST(BlockChecks, ANewBlockTypeIsOneClassAndOneRegistration)
                   "outlet, soil, testPointWall, wall)"),
         std::string::npos);
 }
+
+// Each buffer claims a band along x (its depth and two spacings on either side): two bands that
+// overlap would make a particle belong to two reservoirs; refused at the later block's plane.
+TEST(BlockChecks, OverlappingBuffersAreRefused)
+{
+    const std::string dam = "    dam { type soil; box (0 0) (5 10); zone dam; }\n" + base;
+    // dp 0.5, 4 layers: the inlet at x = -7 claims x from -10 to -6, an outlet at -6.5 (flowing
+    // +x, buffer downstream) claims -7.5 to -3.5
+    EXPECT_EQ(errorOf([&] {
+                  generate(dam + "    up { type inlet; plane -7; level 8; layers 4; }\n"
+                                 "    down { type outlet; plane -6.5; level 2; layers 4; }\n");
+              }),
+              "system/blockParticlesDict:7: keyword 'plane': the buffers of up and down overlap along x (x from -10 to "
+              "-6 and from -7.5 to -3.5, each buffer with two spacings on either side): water there would belong to "
+              "both; move one plane");
+    // apart: accepted
+    EXPECT_NO_THROW(generate(dam + "    up { type inlet; plane -7; level 8; layers 4; }\n"
+                                   "    down { type outlet; plane 8; level 2; layers 4; }\n"));
+}

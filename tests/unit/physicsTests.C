@@ -2,9 +2,9 @@
 // in docs/model.md).
 #include "DragLaw.H"
 #include "EquationOfState.H"
+#include "Exchange.H"
 #include "FluidForces.H"
 #include "Kernel.H"
-#include "OpenBoundaryState.H"
 #include "SoilCoupling.H"
 
 #include <gtest/gtest.h>
@@ -162,7 +162,7 @@ TEST(Divergence, WaterLeavingTheDomain)
     System<2> automatic = escaping(false);
     try
     {
-        exchangeWithBuffers(automatic);
+        exchangeAfterStep(automatic);
         ADD_FAILURE() << "expected a DivergenceError";
     }
     catch (const DivergenceError& e)
@@ -172,7 +172,7 @@ TEST(Divergence, WaterLeavingTheDomain)
         EXPECT_NE(std::string(e.what()).find("it left the domain box (-3 -2) to (3 2)"), std::string::npos) << e.what();
     }
     System<2> given = escaping(true);
-    exchangeWithBuffers(given);
+    exchangeAfterStep(given);
     EXPECT_EQ(given.fluid.size(), 1u);
     EXPECT_EQ(given.counters.lost, 1);
 }
@@ -301,4 +301,59 @@ TEST(FusedPass, ANewTermIsOneTypeInTheList)
     EXPECT_EQ(t.find("water neighbour count")->dvdt[0], double(neighbours));
     EXPECT_NE(t.find("continuity (water)"), nullptr);
     EXPECT_EQ(t.find("density diffusion"), nullptr); // not in this list
+}
+
+// A boundary condition is one type: the step calls it at the start, before the rates and after
+// the update (its exchange and refill). Here a sink that takes every water particle beyond
+// x = 1 out of the domain and counts its volume as outflow, then adds one particle back at the
+// origin: the exchange removes what it flags, and the refill comes after the removal.
+namespace {
+
+class Sink final : public BoundaryCondition<2>
+{
+public:
+    const std::string& name() const override { return name_; }
+    void startStep(System<2>&, double time) override { started = time; }
+    void exchange(System<2>& sys, std::vector<char>& remove) override
+    {
+        for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+            if (sys.fluid.x[i][0] > 1.0)
+            {
+                remove[i] = 1;
+                sys.counters.volumeOut += sys.fluid.mass[i] / sys.constants.eos.rho0;
+            }
+    }
+    void refill(System<2>& sys) override
+    {
+        sizeBeforeRefill = sys.fluid.size();
+        sys.fluid.add(Vec<2>::Zero(), Vec<2>::Zero(), 1000.0, 0.0, 10.0, Kind::fluid, sys.nextId++);
+    }
+    double started = -1.0;
+    std::size_t sizeBeforeRefill = 0;
+
+private:
+    std::string name_ = "sink";
+};
+
+} // namespace
+
+TEST(BoundaryConditions, ANewConditionIsOneType)
+{
+    System<2> sys;
+    for (int i = 0; i < 4; ++i)
+        sys.fluid.add(Vec<2>(0.6 * i, 0.0), Vec<2>::Zero(), 1000.0, 0.0, 10.0, Kind::fluid, i); // x 0, 0.6, 1.2, 1.8
+    sys.nextId = 4;
+    sys.fluid.use({false, false});
+    sys.domainMin = Vec<2>(-3, -2);
+    sys.domainMax = Vec<2>(3, 2);
+    sys.setUpCellLists(0.3);
+    const auto sink = std::make_shared<Sink>();
+    sys.conditions.push_back(sink);
+    for (const auto& c : sys.conditions) c->startStep(sys, 2.5);
+    EXPECT_EQ(sink->started, 2.5);
+    exchangeAfterStep(sys);
+    EXPECT_EQ(sink->sizeBeforeRefill, 2u); // the two beyond x = 1 removed before the refill
+    ASSERT_EQ(sys.fluid.size(), 3u);
+    EXPECT_EQ(sys.fluid.id[2], 4);
+    EXPECT_DOUBLE_EQ(sys.counters.volumeOut, 2 * 10.0 / 1000.0);
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "Droplets.H"
+#include "Exchange.H"
 #include "ParticleOrder.H"
 #include "SolverCase.H"
 #include "SymplecticIntegrator.H"
@@ -37,7 +38,7 @@ public:
         System<2>& sys = c.sys;
         const double tiny = 1e-12 * std::max(1.0, c.controls.endTime);
         if (c.step % sortInterval == 0) sortByCell(sys);
-        setBoundaryLevels(sys, c.time);
+        for (const auto& condition : sys.conditions) condition->startStep(sys, c.time);
         c.rates->evaluate(sys);
         Step s{chooseTimeStep(c), false};
         const double nextWrite = c.nextWriteTime();
@@ -62,7 +63,7 @@ public:
         c.lastDeltaT = s.choice.dt;
         ++c.step;
         restoreDropletDensity(sys);
-        exchangeWithBuffers(sys);
+        exchangeAfterStep(sys);
         return s;
     }
 

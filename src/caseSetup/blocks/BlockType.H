@@ -2,9 +2,9 @@
 Description
     A block type of system/blockParticlesDict (`type fluid;`, `soil`, `wall`, `inlet`,
     `outlet`): how a block of that type fills its particles on the dp lattice, what it is made
-    of (which decides what it may share space with: blocks/BlockOverlaps.H), and the open
-    boundary it stands for, if any. Selected by `type` from BlockTypeTable; each type is one
-    file of this folder with its registration line.
+    of (which decides what it may share space with: blocks/BlockOverlaps.H), the open boundary it
+    stands for and the boundary condition it imposes during the run, if any. Selected by `type` from BlockTypeTable;
+each type is one file of this folder with its registration line.
 
 Usage
     A new block type, in blocks/MyBlock.C:
@@ -27,6 +27,7 @@ See also
 #pragma once
 
 #include "BlockGeometry.H"
+#include "BoundaryCondition.H"
 #include "CaseSettings.H"
 #include "Dictionary.H"
 #include "OpenBoundary.H"
@@ -82,6 +83,13 @@ public:
                                                  int /*support*/) const
     {
         return std::nullopt;
+    }
+    // The boundary condition the block imposes during the run (boundaries/BoundaryCondition.H);
+    // none by default.
+    virtual std::shared_ptr<BoundaryCondition<2>> condition(const std::string&, const Dictionary&, double /*dp*/,
+                                                            int /*support*/) const
+    {
+        return nullptr;
     }
 };
 

@@ -1,7 +1,8 @@
 /*---------------------------------------------------------------------------*\
 Description
     `type inlet;` and `type outlet;` the buffer of a reservoir beyond a plane normal to x
-    (boundaries/OpenBoundary.H has its rules during the run): `layers` rows of particles behind
+    (boundaries/OpenBoundary.H has its rules, boundaries/OpenBoundaryCondition.H applies them
+    during the run): `layers` rows of particles behind
     the plane, in hydrostatic state, from `base` up to the level (or a lid `top` below it: a closed
     conduit under pressure). The inlet's reservoir lies upstream of the plane, the outlet's
     downstream, along `direction` (+1 or -1).
@@ -11,6 +12,7 @@ Usage
     downstream { type outlet; plane 8;  direction 1; levelTable ((0 2) (60 1)); layers 4; }
 \*---------------------------------------------------------------------------*/
 #include "BlockType.H"
+#include "OpenBoundaryCondition.H"
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +73,12 @@ public:
         return o;
     }
 
+    std::shared_ptr<BoundaryCondition<2>> condition(const std::string& name, const Dictionary& b, double dp,
+                                                    int support) const override
+    {
+        return std::make_shared<OpenBoundaryCondition<2>>(*boundary(name, b, dp, support));
+    }
+
     void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
     {
         const double dp = build.dp;
@@ -81,7 +89,7 @@ public:
             b.warn(o.levelTable.empty() ? "level" : "levelTable",
                    "the water column of " + name + " (level - base) is fewer than the " +
                        std::to_string(build.support) + " dp of the kernel support (2h): dp does not resolve it");
-        // the rows that refillBuffer (boundaries/OpenBoundaryState.H) keeps full during the run
+        // the rows that OpenBoundaryCondition::refill keeps full during the run
         for (int r = 0; r < o.rows(); ++r)
             for (int k = 0; k < o.layers; ++k)
             {

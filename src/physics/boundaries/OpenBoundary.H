@@ -4,20 +4,15 @@
 // not integrated: they carry the hydrostatic pressure of the level and move along x with the
 // water's velocity just in front of the plane (the water decides how much flows, the reservoir
 // holds the level).
-// After each step (OpenBoundaryState.H), the same rules for inlet and outlet:
+// After each step (OpenBoundaryCondition.H), the same rules for inlet and outlet:
 //  - a buffer particle that crossed the plane into the domain becomes water (counted in);
 //  - water that crossed the plane into the reservoir joins the buffer (counted out) and moves
 //    with it, so back-flow is taken up as it would be by a reservoir, and given back unchanged;
 //  - buffer particles that pass the buffer's far end are removed, and each row of the buffer is
 //    refilled at its far end where its rearmost particle has moved a spacing away from it.
 // Every particle of a row gets the same velocity, so a row is a rigid lattice and the refills land
-// exactly a spacing behind. (Two earlier designs failed on the Darcy dam at dp = 0.5 m, both from
-// the steady state over 120 s: an open inlet that only ever moved forward rectified the
-// reservoir's sloshing into a net inflow, raising the reservoir to 10.7 m and the dam's surface by
-// 0.45 m on average, with inflow swings of -4.5 to +7.2 m2/s; copying each emitted particle one
-// buffer depth behind, with a lattice that wrapped round when drawn back, put particles on top of
-// each other at the plane and pushed 144 into the base. This design: reservoir level 9.95-10.00 m,
-// inflow 118.5 m2 against outflow 114.8 m2 in 120 s, none into walls.)
+// exactly a spacing behind. (docs/stability.md, "The open inlet": the designs this one replaced,
+// and its measured reservoir level and inflow against outflow on the Darcy dam.)
 // A level that varies in time (`levelTable`, e.g. a rapid drawdown) is set at the start of each
 // step: the buffer's pressure follows it, rows above it are no longer refilled, so the water above
 // it drains back through the plane and out at the buffer's far end.

@@ -5,7 +5,7 @@ Description
 
         neighbour grid of the water
         pressure of the water from its density (EquationOfState.H)
-        state of the inlet/outlet buffers (boundaries/OpenBoundaryState.H)
+        state of the boundary conditions' particles (boundaries/BoundaryCondition.H)
         state of the dummy walls (walls/WallPressure.H)
         the fused pass of the pair terms (rates/FluidForces.H)
         the soil seen by the water, and its drag unless the integrator takes it exactly
@@ -18,7 +18,6 @@ Description
 
 #include "Divergence.H"
 #include "FluidForces.H"
-#include "OpenBoundaryState.H"
 #include "SchemeSettings.H"
 #include "SoilCoupling.H"
 #include "WallPressure.H"
@@ -53,7 +52,7 @@ public:
         const Kernel& kernel = forces_.kernel;
         sys.fluidCells.build(sys.fluid.x);
         updateFluidPressure(sys);
-        imposeBufferState(sys, kernel);
+        for (const auto& c : sys.conditions) c->imposeState(sys, *this);
         updateWallState(sys, kernel);
         forces_(sys);
         if (sys.hasSoil())
