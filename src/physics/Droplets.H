@@ -1,9 +1,8 @@
 // A water particle with no fluid or wall particle within its support is a droplet in air: at
 // atmospheric pressure, so at the rest density. Continuity alone keeps the density it had when it
 // left: a particle that leaves a wall loses the wall's share of its kernel on the way, so its
-// density drops by up to a half (measured in the dam break, tutorials/damBreak at dp = 0.05 m:
-// four splash particles thrown off the tank's lid flew on at rho = 588 kg/m3, i.e. a tension of
-// -0.97 B, which they would have brought back into the water they fell into).
+// density drops by up to a half, a tension it would bring back into the water it falls into
+// (docs/stability.md, "Dam break hitting a wall").
 #pragma once
 
 #include "System.H"

@@ -57,8 +57,11 @@ public:
 
     // Calls f(j) for every particle j in the cells around point xi (a superset of the
     // neighbours: callers test the distance).
+    // Always inlined: the pair passes call it with their per-pair work as f, which the compiler
+    // must see inside its loop (out of line, GCC 12 kept the pass's captures in memory: 26 % more
+    // instructions in the matched dam break's pass).
     template<class Fn>
-    void forEachCandidate(const Vec<D>& xi, Fn&& f) const
+    [[gnu::always_inline]] inline void forEachCandidate(const Vec<D>& xi, Fn&& f) const
     {
         int c[3] = {0, 0, 0};
         for (int d = 0; d < D; ++d) c[d] = coord(xi, d);

@@ -8,3 +8,8 @@ add_test(NAME benchmarkSmoke
 set_tests_properties(benchmarkSmoke PROPERTIES LABELS benchmark
                      PASS_REGULAR_EXPRESSION "symplecticStep/N:10000/threads:1"
                      FAIL_REGULAR_EXPRESSION "Failed to match;ERROR")
+
+# The .vtp writers' memory: seepSph's streamed writer against VTK's (docs/performance.md, "VTK's
+# writers"); run by hand, not by ctest.
+add_executable(vtkWriterMemory vtkWriterMemory.C)
+target_link_libraries(vtkWriterMemory PRIVATE seepPhysics seepIO ${VTK_LIBRARIES})

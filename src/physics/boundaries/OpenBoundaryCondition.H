@@ -55,12 +55,9 @@ public:
 
     // Buffer particles: hydrostatic pressure of the level held, and the water's velocity along x at
     // the plane, at the particle's height. Sampling at one place, not at each particle's mirror
-    // point, moves every particle of a row alike, so a row stays a regular lattice (refillBuffer).
-    // At the plane rather than further in: in the Darcy soil column (tests/integration/
-    // soilColumnTest.C, 2-20 s means, measured with sectionFlow's former line integral) the
-    // discharge was -1.8 % sampled at the plane, -4.7 % at h/2 and -6.8 % at h, the further in the
-    // more head lost across the buffers (Ergun column: -2.6 % at the plane, -3.7 % at h/2); in the
-    // Darcy dam it made no measurable difference (0.924 and 0.926 m2/s over 20-120 s, dp = 0.5 m).
+    // point, moves every particle of a row alike, so a row stays a regular lattice (refill). At the
+    // plane rather than further in: the further in, the more head is lost across the buffers
+    // (docs/stability.md, "The open inlet", has the soil columns' figures).
     void imposeState(System<D>& sys, const RateEvaluator<D>& kernel) const override
     {
         auto& f = sys.fluid;

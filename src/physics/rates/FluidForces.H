@@ -6,7 +6,7 @@ Description
     fluid particle a:
 
         for each neighbour set S (water, then walls):
-            S.prepare(P)                             a's side of the pair for S
+            a's side of the pair for S (S.pOverRho2a)
             for each neighbour b of S within 2h:
                 set up the pair P(a, b) once
                 for each term T acting on S:  T.add(P, R)
@@ -99,30 +99,41 @@ struct FluidForces
     template<class Visit, class AfterSet>
     bool visitPairs(const System<D>& sys, int a, Visit&& visit, AfterSet&& afterSet) const
     {
+        return visitPairs(sys, neighbourSetsOf(sys), a, visit, afterSet);
+    }
+
+    // The same with the views of the neighbour sets made once (the pass makes them once for all
+    // its particles).
+    template<class Visit, class AfterSet>
+    bool visitPairs(const System<D>& sys, const NeighbourSets<D>& sets, int a, Visit&& visit, AfterSet&& afterSet) const
+    {
         const auto& f = sys.fluid;
         const double support2 = kernel.support() * kernel.support();
-        Pair<D> P;
-        P.rhoa = f.rho[a];
-        P.invRhoa = 1.0 / f.rho[a];
-        P.pOverRho2a = f.p[a] * P.invRhoa * P.invRhoa;
+        const double rhoa = f.rho[a], invRhoa = 1.0 / f.rho[a];
+        const double pOverRho2a = f.p[a] * invRhoa * invRhoa;
         const Vec<D> xa = f.x[a], va = f.v[a];
         bool alone = true;
-        const auto visitSet = [&](const auto& set) {
+        const auto visitSet = [&](const auto& set) __attribute__((always_inline))
+        {
             using Set = std::decay_t<decltype(set)>;
-            Set::prepare(P);
+            const double pOverRho2aSet = Set::pOverRho2a(pOverRho2a);
             set.cells.forEachCandidate(xa, [&](int b) {
                 if constexpr (Set::containsA)
                     if (b == a) return;
+                Pair<D> P; // a local of each pair: the compiler keeps it in registers
                 P.r = xa - set.x[b];
                 P.r2 = P.r.squaredNorm();
                 if (P.r2 >= support2) return;
                 alone = false;
+                P.rhoa = rhoa;
+                P.invRhoa = invRhoa;
+                P.pOverRho2a = pOverRho2aSet;
                 setUpPair(P, kernel, set, b, va);
                 visit(P, set);
             });
             afterSet(set);
         };
-        std::apply([&](const auto&... set) { (visitSet(set), ...); }, neighbourSetsOf(sys));
+        std::apply([&](const auto&... set) { (visitSet(set), ...); }, sets);
         return !alone;
     }
 
@@ -146,39 +157,47 @@ struct FluidForces
             terms);
     }
 
-    void operator()(System<D>& sys) const
+    void operator()(System<D>& sys) const { pass(sys); }
+
+private:
+    // The pass over the fluid particles, every call within it inlined (flatten): GCC 12 left the
+    // per-set visit out of line otherwise, its captures in memory.
+    __attribute__((flatten)) void passOver(System<D>& sys, long k, const NeighbourSets<D>& sets, bool keepParts,
+                                           double rho0) const
     {
         auto& f = sys.fluid;
-        const Vec<D> g = sys.g;
-        const double rho0 = sys.constants.eos.rho0;
-        const auto& order = sys.fluidCells.order();
-        const long n = long(order.size());
-        const bool keepParts = f.use().lagged; // the Verlet update treats them apart
-
-#pragma omp parallel for schedule(static)
-        for (long k = 0; k < n; ++k)
+        const int a = sys.fluidCells.order()[std::size_t(k)];
+        if (f.kind[a] != Kind::fluid) return;
+        Rates<D> R;
+        double drhodtWater = 0.0;
+        const bool seen = visitPairs(
+            sys, sets, a, [&](const Pair<D>& P, const auto& set) { addTerms<std::decay_t<decltype(set)>>(P, R); },
+            [&](const auto& set) {
+                if constexpr (std::decay_t<decltype(set)>::bit == water) drhodtWater = R.drhodt + R.diffusion;
+            });
+        const double drhodt = wallLimited(R.drhodt + R.diffusion, drhodtWater, f.rho[a], rho0);
+        f.drhodt[a] = float(drhodt);
+        if (keepParts)
         {
-            const int a = order[k];
-            if (f.kind[a] != Kind::fluid) continue;
-            Rates<D> R;
-            double drhodtWater = 0.0;
-            const bool seen = visitPairs(
-                sys, a, [&](const Pair<D>& P, const auto& set) { addTerms<std::decay_t<decltype(set)>>(P, R); },
-                [&](const auto& set) {
-                    if constexpr (std::decay_t<decltype(set)>::bit == water) drhodtWater = R.drhodt + R.diffusion;
-                });
-            const double drhodt = wallLimited(R.drhodt + R.diffusion, drhodtWater, f.rho[a], rho0);
-            f.drhodt[a] = float(drhodt);
-            if (keepParts)
-            {
-                f.drhodtWall[a] = float(drhodt - drhodtWater);
-                f.drhodtDiffusion[a] = float(R.diffusion);
-            }
-            f.dvdt[a] = (R.dvdt + g).template cast<float>();
-            f.isolated[a] = !seen;
+            f.drhodtWall[a] = float(drhodt - drhodtWater);
+            f.drhodtDiffusion[a] = float(R.diffusion);
         }
+        f.dvdt[a] = (R.dvdt + sys.g).template cast<float>();
+        f.isolated[a] = !seen;
     }
 
+    void pass(System<D>& sys) const
+    {
+        const double rho0 = sys.constants.eos.rho0;
+        const long n = long(sys.fluidCells.order().size());
+        const bool keepParts = sys.fluid.use().lagged; // the Verlet update treats them apart
+        const NeighbourSets<D> sets = neighbourSetsOf(sys);
+
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < n; ++k) passOver(sys, k, sets, keepParts, rho0);
+    }
+
+public:
     // The rates of particle a part by part: each active term on each set it acts on (or on all
     // of them, splitBySet false), then gravity and the wall limiter; the same pairs as the pass.
     RateBreakdown<D> explain(const System<D>& sys, int a) const

@@ -10,7 +10,7 @@ Description
                          it, no tension drags water into it)
 
     A set declares its bit (terms/Term.H: which terms act on it) and its label (the divergence
-    explanation); prepare() adjusts a's side of the pair before the set is visited. A halo set
+    explanation); pOverRho2a() gives a's p/rho^2 as the set sees it. A halo set
     (domain decomposition) is one more such view.
 
 See also
@@ -50,19 +50,18 @@ struct WaterNeighbours
     static constexpr const char* label = "water";
     static constexpr bool containsA = true; // a is one of them: skipped
 
+    // the arrays' data, not the vectors: one load less a candidate in the pass
     const CellList<D>& cells;
-    const std::vector<Vec<D>>& x;
-    const std::vector<double>& mass;
-    const std::vector<double>& rho;
-    const std::vector<double>& p;
-    const std::vector<Vec<D>>& v;
+    const Vec<D>* x;
+    const double *mass, *rho, *p;
+    const Vec<D>* v;
 
     explicit WaterNeighbours(const System<D>& sys)
-        : cells(sys.fluidCells), x(sys.fluid.x), mass(sys.fluid.mass), rho(sys.fluid.rho), p(sys.fluid.p),
-          v(sys.fluid.v)
+        : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
+          p(sys.fluid.p.data()), v(sys.fluid.v.data())
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
-    static void prepare(Pair<D>&) {}
+    static double pOverRho2a(double value) { return value; }
 };
 
 template<int D>
@@ -85,7 +84,7 @@ struct WallNeighbours
           vNoSlip(sys.wall.vNoSlip)
     {}
     const Vec<D>& viscousVelocity(int b) const { return vNoSlip[b]; }
-    static void prepare(Pair<D>& P) { P.pOverRho2a = std::max(0.0, P.pOverRho2a); }
+    static double pOverRho2a(double value) { return std::max(0.0, value); }
 };
 
 // The sets in the order the pass visits them (the walls after the water: their part of

@@ -41,11 +41,13 @@ public:
     virtual std::string explain(const System<D>& sys, std::size_t i) const = 0;
 };
 
-template<int D, class Kernel>
+template<int D, class Kernel, class Terms>
 class RateEvaluatorFor final : public RateEvaluator<D>
 {
 public:
-    RateEvaluatorFor(FluidForces<D, Kernel> forces, bool explicitDrag) : forces_(forces), explicitDrag_(explicitDrag) {}
+    RateEvaluatorFor(FluidForces<D, Kernel, Terms> forces, bool explicitDrag)
+        : forces_(forces), explicitDrag_(explicitDrag)
+    {}
 
     void evaluate(System<D>& sys) const override
     {
@@ -69,7 +71,7 @@ public:
     }
 
 private:
-    FluidForces<D, Kernel> forces_;
+    FluidForces<D, Kernel, Terms> forces_;
     bool explicitDrag_;
 
     static void updateFluidPressure(System<D>& sys)
@@ -94,11 +96,19 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
     Vec<3> g = Vec<3>::Zero();
     g.template head<D>() = sys.g;
     const TermContext context{s, h, sys.constants.eos, sys.constants.mu, g};
+    const bool explicitDrag = s.drag == DragIntegration::explicitEuler;
     return std::visit(
         [&](auto k) -> std::unique_ptr<RateEvaluator<D>> {
             using K = decltype(k);
-            return std::make_unique<RateEvaluatorFor<D, K>>(FluidForces<D, K>::make(k, context),
-                                                            s.drag == DragIntegration::explicitEuler);
+            const auto make = [&](auto terms) -> std::unique_ptr<RateEvaluator<D>> {
+                using T = decltype(terms);
+                return std::make_unique<RateEvaluatorFor<D, K, T>>(FluidForces<D, K, T>::make(k, context),
+                                                                   explicitDrag);
+            };
+            // the laminar viscosity's off branch is not free: compiled out where it is off
+            // (docs/architecture.md, "The fused pass and its terms")
+            if (s.laminarViscosity) return make(WeaklyCompressibleTerms{});
+            return make(WithoutTerm<LaminarViscosity, WeaklyCompressibleTerms>{});
         },
         kernel);
 }

@@ -54,6 +54,8 @@ See also
 #include <set>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace seep {
 
@@ -71,6 +73,18 @@ struct TermContext
     double mu;                      // dynamic viscosity
     Vec<3> g;                       // gravity (the first D components used)
 };
+
+// The list of terms Terms (a std::tuple) without Term: a pass compiled without it.
+template<class Term, class Terms>
+struct WithoutTermOf;
+template<class Term, class... Ts>
+struct WithoutTermOf<Term, std::tuple<Ts...>>
+{
+    using type = decltype(std::tuple_cat(
+        std::declval<std::conditional_t<std::is_same_v<Term, Ts>, std::tuple<>, std::tuple<Ts>>>()...));
+};
+template<class Term, class Terms>
+using WithoutTerm = typename WithoutTermOf<Term, Terms>::type;
 
 // The sphSchemes keywords of a list of terms (std::tuple<Terms...>).
 template<class Terms>

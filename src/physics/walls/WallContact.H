@@ -2,9 +2,8 @@
 // union of their cells of side dp. Their pressure (WallPressure.H) keeps water out in all but the
 // hardest impacts; where it does not, a particle that ended a step inside a cell is put back on
 // the face it crossed, with its velocity across that face removed (v . n = 0, the wall's
-// condition). The dam break (tutorials/damBreak, dp = 0.05 m) needs it once: a particle of the
-// sheet running up the far wall at 7.9 m/s, 0.08 mm from the wall and moving into it at 0.29 m/s,
-// 0.05 s after the impact; it used to be removed.
+// condition). The particle is removed (and counted) only where it cannot be put back. The case
+// that needs it is in docs/stability.md, "Dam break hitting a wall".
 #pragma once
 
 #include "System.H"
