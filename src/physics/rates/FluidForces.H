@@ -21,8 +21,13 @@ Description
     explain() sums each term on each set alone over the same pairs (the divergence report,
     rates/Divergence.H); its labels come from the terms' names and the sets' labels.
 
-    The kernel is a template parameter (a compile-time choice: it sits in every pair); the terms
-    are switched at run time (active()), so the pass is compiled once per kernel.
+    The kernel and the list of terms are template parameters (compile-time choices: the kernel
+    sits in every pair, and a list without a term costs nothing for it); the terms of a list are
+    switched at run time (active()). RateEvaluator.H picks the instances.
+
+    Written for the compiler: each pair's Pair is a local of the innermost loop, the sets' views
+    are made once a pass, and the visit of one particle is flattened (passOver), so that the pair
+    and the sums stay in registers (docs/architecture.md).
 
 Outputs (per fluid particle)
     drhodt, dvdt, isolated (no neighbour at all); with the Verlet scheme (use().lagged) also

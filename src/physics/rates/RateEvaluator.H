@@ -11,8 +11,8 @@ Description
         the soil seen by the water, and its drag unless the integrator takes it exactly
         (soil/SoilCoupling.H)
 
-    The kernel, chosen in system/sphSchemes, is the one compile-time choice: the pass is
-    compiled once per kernel, and makeRateEvaluator picks the instance.
+    The pass is compiled once per kernel of system/sphSchemes and for the laminar viscosity on or
+    off (its off branch is not free: docs/architecture.md); makeRateEvaluator picks the instance.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

@@ -15,8 +15,9 @@ Description
         bool active() const;                    // false: switched off in this case (run time)
         template<int D> void add(const Pair<D>&, Rates<D>&) const;
 
-    A term switched off at run time costs one predictable branch a pair; only the kernel is a
-    compile-time choice (RateEvaluator.H), so the pass is compiled once per kernel.
+    A term switched off at run time costs one predictable branch a pair. Where that measurably
+    costs, the pass is compiled without the term instead (WithoutTerm below; RateEvaluator.H does
+    so for the laminar viscosity), besides the kernel, the other compile-time choice.
 
     A term with settings of its own reads them in make() from its `keyword` entry of
     system/sphSchemes (c.schemes.dictionary, null where a case is built without one: tests,
