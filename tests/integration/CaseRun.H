@@ -29,9 +29,28 @@ public:
         fs::remove_all(dir_);
         fs::create_directories(dir_.parent_path());
         fs::copy(fs::path(SEEPSPH_SOURCE_DIR) / source, dir_, fs::copy_options::recursive);
+        mergeBaseCase();
     }
 
     const fs::path& dir() const { return dir_; }
+
+    // A variant tutorial (a file baseCase naming another, relative to tutorials/) gets the base's
+    // dictionaries it does not hold, as etc/RunFunctions' mergeBaseCase does for its scripts.
+    void mergeBaseCase() const
+    {
+        if (!fs::exists(dir_ / "baseCase")) return;
+        std::string base;
+        std::ifstream(dir_ / "baseCase") >> base;
+        const fs::path from = fs::path(SEEPSPH_SOURCE_DIR) / "tutorials" / base;
+        ASSERT_TRUE(fs::is_directory(from / "system")) << "baseCase names no case: " << from;
+        for (const char* d : {"system", "constant"})
+        {
+            fs::create_directories(dir_ / d);
+            for (const auto& f : fs::directory_iterator(from / d))
+                if (f.is_regular_file() && !fs::exists(dir_ / d / f.path().filename()))
+                    fs::copy_file(f.path(), dir_ / d / f.path().filename());
+        }
+    }
 
     void append(const std::string& file, const std::string& text) const
     {
