@@ -54,4 +54,17 @@ TEST(DarcyDam, CharnyDischargeAndSeepageFace)
 
     // No water through the base or out of the domain.
     EXPECT_TRUE(c.nothingLost());
+
+    // The water balance closes: every particle that crossed a plane carried its own volume into
+    // both the domain's water and the counters, and none left otherwise (nothingLost), so the
+    // imbalance is rounding only: 1e-9 of the 120 s inflow (about 110 m2 of ~450 particles'
+    // volumes summed in double, each sum exact to 1e-16 relative). The dam fills from dry: the
+    // domain gained water.
+    const auto balance = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    ASSERT_FALSE(balance.empty());
+    const auto& last = balance.back();
+    EXPECT_NEAR(last[0], 120.0, 1e-9);
+    EXPECT_GT(last[2], 50.0); // inflow since the start [m2]
+    for (const auto& row : balance) EXPECT_NEAR(row[4], 0.0, 1e-9 * last[2]) << "at t = " << row[0];
+    EXPECT_GT(last[1], balance.front()[1]);
 }

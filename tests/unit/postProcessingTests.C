@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
 using namespace seep;
 
 namespace {
@@ -128,5 +133,46 @@ TEST(FunctionObjects, ANewTypeIsOneClassAndOneRegistration)
               "system/controlDict:1: unknown keyword 'bogus'; valid keywords: type, writeControl, writeInterval");
     EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCont; }"); }),
               "system/controlDict:1: keyword 'type': unknown value 'testWaterCont'; did you mean 'testWaterCount'? "
-              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, testWaterCount)");
+              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, testWaterCount, waterBalance)");
+}
+
+// waterBalance: the domain's water against what crossed the planes. A particle that goes out
+// through an outlet (its kind changes, the counter takes its volume) leaves the balance closed;
+// one removed without a count (lost) shows as the imbalance, its volume m/rho0 exactly.
+TEST(FunctionObjects, WaterBalanceClosesUnlessWaterIsLost)
+{
+    System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; });
+    const auto dir = std::filesystem::temp_directory_path() / "seepSphWaterBalanceTest";
+    std::filesystem::remove_all(dir);
+    auto objects =
+        makeFunctionObjects(Dictionary::parse("b { type waterBalance; }", "system/controlDict"), dir, 0.0, 1.0, 6, sys);
+    ASSERT_EQ(objects.size(), 1u);
+    const double rho0 = sys.constants.eos.rho0;
+    std::size_t a = 0, b = 0; // two water particles
+    while (sys.fluid.kind[a] != Kind::fluid) ++a;
+    for (b = a + 1; sys.fluid.kind[b] != Kind::fluid; ++b)
+    {}
+    const double va = sys.fluid.mass[a] / rho0, vb = sys.fluid.mass[b] / rho0;
+    const auto rates = makeRateEvaluator(SchemeSettings{}, sys);
+    objects[0]->write(0.0, sys, *rates);
+    sys.fluid.kind[a] = Kind::outlet; // out through the outlet, counted
+    sys.counters.volumeOut += va;
+    objects[0]->write(1.0, sys, *rates);
+    sys.fluid.removeIf([&](std::size_t i) { return i == b; }); // lost, not counted
+    objects[0]->write(2.0, sys, *rates);
+    std::vector<std::vector<double>> rows;
+    std::ifstream in(dir / "postProcessing/b/0/waterBalance.dat");
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream values(line);
+        rows.emplace_back(std::istream_iterator<double>(values), std::istream_iterator<double>());
+    }
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[0][4], 0.0);
+    EXPECT_NEAR(rows[1][1], rows[0][1] - va, 1e-12);
+    EXPECT_NEAR(rows[1][3], va, 1e-15);
+    EXPECT_NEAR(rows[1][4], 0.0, 1e-12);
+    EXPECT_NEAR(rows[2][4], -vb, 1e-12);
+    std::filesystem::remove_all(dir);
 }
