@@ -1,4 +1,7 @@
-// The command line shared by every seepSph application, OpenFOAM style: -case DIR, -help.
+/*---------------------------------------------------------------------------*\
+Description
+    The command line shared by every seepSph application, OpenFOAM style: -case DIR, -help.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <filesystem>

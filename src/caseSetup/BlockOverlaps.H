@@ -1,7 +1,10 @@
-// The particles of two blocks of system/blockParticlesDict must not fill the same space, except
-// water in soil (mixture theory: the water in the pores) and a wall in soil (a cut-off wall). Two lattices of spacing
-// dp that overlap come within dp/sqrt(2) of each other, while the nearest neighbour of a lattice is dp away: two
-// particles of different blocks closer than 0.75 dp mean the blocks overlap.
+/*---------------------------------------------------------------------------*\
+Description
+    The particles of two blocks of system/blockParticlesDict must not fill the same space, except
+    water in soil (mixture theory: the water in the pores) and a wall in soil (a cut-off wall). Two lattices of spacing
+    dp that overlap come within dp/sqrt(2) of each other, while the nearest neighbour of a lattice is dp away: two
+    particles of different blocks closer than 0.75 dp mean the blocks overlap.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "BlockType.H"

@@ -201,7 +201,7 @@ CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
         s.zones = readPorousProperties(Dictionary::readFile(porous), s.constants, s.g.norm());
     // The centred Verlet update v(n+1) = v(n-1) + 2 dt a(n) of a damping term a = -lambda v has
     // a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1: it grows every step
-    // (measured: the Darcy dam at dp = 0.5 m diverged at 22 s, lambda dt about 0.1).
+    // (docs/accuracy.md, the Verlet scheme, has the Darcy dam that diverged so).
     if (!s.zones.empty() && s.schemes.timeScheme == TimeScheme::verlet &&
         s.schemes.drag == DragIntegration::explicitEuler)
         schemes.fail("dragIntegration", "timeIntegration Verlet cannot take the soil's drag explicitly: its centred "

@@ -1,8 +1,11 @@
-// The physical and numerical settings of a case, read from constant/ and system/:
-//   constant/transportProperties  rho0, mu, c0 (or B), gamma
-//   constant/g                    gravity vector
-//   constant/porousProperties     soil zones and their drag law
-//   system/sphSchemes             kernel, h/dp, density diffusion, viscosity, time integration
+/*---------------------------------------------------------------------------*\
+Description
+    The physical and numerical settings of a case, read from constant/ and system/:
+      constant/transportProperties  rho0, mu, c0 (or B), gamma
+      constant/g                    gravity vector
+      constant/porousProperties     soil zones and their drag law
+      system/sphSchemes             kernel, h/dp, density diffusion, viscosity, time integration
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Dictionary.H"

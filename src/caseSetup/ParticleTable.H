@@ -1,5 +1,8 @@
-// All particles of a case as they are stored in a time directory: one row per particle, every
-// kind together (fluid, wall, soil, inlet, outlet), fields as OpenFOAM-style files.
+/*---------------------------------------------------------------------------*\
+Description
+    All particles of a case as they are stored in a time directory: one row per particle, every
+    kind together (fluid, wall, soil, inlet, outlet), fields as OpenFOAM-style files.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FieldFile.H"

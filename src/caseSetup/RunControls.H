@@ -1,4 +1,7 @@
-// system/controlDict: times, writing, the adaptive time step and the function objects.
+/*---------------------------------------------------------------------------*\
+Description
+    system/controlDict: times, writing, the adaptive time step and the function objects.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Dictionary.H"

@@ -1,4 +1,7 @@
-// Between the stored particle table (a time directory) and the solver's particle sets.
+/*---------------------------------------------------------------------------*\
+Description
+    Between the stored particle table (a time directory) and the solver's particle sets.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "CaseSettings.H"

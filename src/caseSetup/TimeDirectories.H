@@ -1,4 +1,7 @@
-// The time directories of a case: names that read as numbers (OpenFOAM's habit), sorted.
+/*---------------------------------------------------------------------------*\
+Description
+    The time directories of a case: names that read as numbers (OpenFOAM's habit), sorted.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <filesystem>

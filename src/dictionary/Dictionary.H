@@ -1,6 +1,9 @@
-// OpenFOAM-syntax dictionaries: `key value;`, sub-dictionaries `{ }`, lists `( )`,
-// vectors `(x y z)`, comments, `#include "file"`, `$macro` and scoped `$sub.key` / `$:a.b`.
-// Every entry remembers the file and line it came from so that each error can name them.
+/*---------------------------------------------------------------------------*\
+Description
+    OpenFOAM-syntax dictionaries: `key value;`, sub-dictionaries `{ }`, lists `( )`,
+    vectors `(x y z)`, comments, `#include "file"`, `$macro` and scoped `$sub.key` / `$:a.b`.
+    Every entry remembers the file and line it came from so that each error can name them.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <Eigen/Core>

@@ -1,7 +1,10 @@
-// A file written under a temporary name in its own directory and renamed into place by
-// commit(), so that a reader never sees half a file and a failed write leaves the old file (or
-// none). Destroyed without commit() (an exception on the way), the temporary is removed.
-// Errors are std::runtime_error naming the file and the system's reason.
+/*---------------------------------------------------------------------------*\
+Description
+    A file written under a temporary name in its own directory and renamed into place by
+    commit(), so that a reader never sees half a file and a failed write leaves the old file (or
+    none). Destroyed without commit() (an exception on the way), the temporary is removed.
+    Errors are std::runtime_error naming the file and the system's reason.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <cstdio>

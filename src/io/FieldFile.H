@@ -1,14 +1,17 @@
-// Particle fields in OpenFOAM's ASCII field-file layout, one file per field inside a time
-// directory, e.g. `0.5/U`:
-//
-//   FoamFile { version 2.0; format ascii; class vectorField; location "0.5"; object U; }
-//   <N>
-//   (
-//   (x y z)
-//   ...
-//   )
-//
-// Vectors are always written with three components (z = 0 in 2-D) as OpenFOAM users expect.
+/*---------------------------------------------------------------------------*\
+Description
+    Particle fields in OpenFOAM's ASCII field-file layout, one file per field inside a time
+    directory, e.g. `0.5/U`:
+
+      FoamFile { version 2.0; format ascii; class vectorField; location "0.5"; object U; }
+      <N>
+      (
+      (x y z)
+      ...
+      )
+
+    Vectors are always written with three components (z = 0 in 2-D) as OpenFOAM users expect.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "AtomicFile.H"

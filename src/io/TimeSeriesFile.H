@@ -1,8 +1,11 @@
-// A time series of text lines (postProcessing/<name>/<startTime>/p, flowRate.dat, ...): each
-// append goes to the file with one write(2) of whole lines, so a kill at any instant leaves the
-// lines written so far and nothing of the next (the kernel writes one call to a regular file whole
-// or, out of space, fails it). The file is created, or emptied, by the first append: a run that
-// stops on bad input writes nothing.
+/*---------------------------------------------------------------------------*\
+Description
+    A time series of text lines (postProcessing/<name>/<startTime>/p, flowRate.dat, ...): each
+    append goes to the file with one write(2) of whole lines, so a kill at any instant leaves the
+    lines written so far and nothing of the next (the kernel writes one call to a regular file whole
+    or, out of space, fails it). The file is created, or emptied, by the first append: a run that
+    stops on bad input writes nothing.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <filesystem>

@@ -1,8 +1,11 @@
-// ParaView output: one XML PolyData file (.vtp) per write time and one .pvd collection that
-// lists them all with their times. The .vtp is VTK's XML format (VTK 9, header_type UInt64,
-// appended raw data compressed in 32 KiB zlib blocks: what vtkXMLPolyDataWriter writes), written
-// here column by column from functions of the point index, so that no copy of the particles is
-// made (with VTK's writer every array was copied into a vtkDataArray first).
+/*---------------------------------------------------------------------------*\
+Description
+    ParaView output: one XML PolyData file (.vtp) per write time and one .pvd collection that
+    lists them all with their times. The .vtp is VTK's XML format (VTK 9, header_type UInt64,
+    appended raw data compressed in 32 KiB zlib blocks: what vtkXMLPolyDataWriter writes), written
+    here column by column from functions of the point index, so that no copy of the particles is
+    made (with VTK's writer every array was copied into a vtkDataArray first).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FieldFile.H"

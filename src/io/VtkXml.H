@@ -1,7 +1,10 @@
-// VTK's XML file format (VTK 9: header_type UInt64, appended raw data compressed in 32 KiB zlib
-// blocks, what vtkXMLWriter writes in that mode), written and read here without the VTK library:
-// the writer streams each array from a function, so no copy of the data is made, and seepSph's
-// applications need no VTK at run time (tests read the files back with VTK's own readers).
+/*---------------------------------------------------------------------------*\
+Description
+    VTK's XML file format (VTK 9: header_type UInt64, appended raw data compressed in 32 KiB zlib
+    blocks, what vtkXMLWriter writes in that mode), written and read here without the VTK library:
+    the writer streams each array from a function, so no copy of the data is made, and seepSph's
+    applications need no VTK at run time (tests read the files back with VTK's own readers).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <cstddef>

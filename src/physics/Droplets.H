@@ -1,8 +1,11 @@
-// A water particle with no fluid or wall particle within its support is a droplet in air: at
-// atmospheric pressure, so at the rest density. Continuity alone keeps the density it had when it
-// left: a particle that leaves a wall loses the wall's share of its kernel on the way, so its
-// density drops by up to a half, a tension it would bring back into the water it falls into
-// (docs/stability.md, "Dam break hitting a wall").
+/*---------------------------------------------------------------------------*\
+Description
+    A water particle with no fluid or wall particle within its support is a droplet in air: at
+    atmospheric pressure, so at the rest density. Continuity alone keeps the density it had when it
+    left: a particle that leaves a wall loses the wall's share of its kernel on the way, so its
+    density drops by up to a half, a tension it would bring back into the water it falls into
+    (docs/stability.md, "Dam break hitting a wall").
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"

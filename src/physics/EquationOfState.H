@@ -1,4 +1,7 @@
-// Tait equation of state, paper eq. (5): p = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma.
+/*---------------------------------------------------------------------------*\
+Description
+    Tait equation of state, paper eq. (5): p = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <cmath>

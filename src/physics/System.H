@@ -1,5 +1,8 @@
-// Everything the equations act on: the particle sets, the physical constants, the open
-// boundaries and the neighbour lists.
+/*---------------------------------------------------------------------------*\
+Description
+    Everything the equations act on: the particle sets, the physical constants, the open
+    boundaries and the neighbour lists.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "BoundaryCondition.H"

@@ -1,6 +1,12 @@
-// `type flowRate;` discharge per unit width [m2/s] through the inlet and outlet planes, from the
-// particle volumes that crossed them since the previous write divided by the time between the
-// writes: postProcessing/<name>/<startTime>/flowRate.dat with columns `# Time inflow outflow`.
+/*---------------------------------------------------------------------------*\
+Description
+    `type flowRate;` discharge per unit width [m2/s] through the inlet and outlet planes, from the
+    particle volumes that crossed them since the previous write divided by the time between the
+    writes: postProcessing/<name>/<startTime>/flowRate.dat, columns `# Time inflow outflow`.
+
+Usage
+    flowRate { type flowRate; writeInterval 1; }
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FunctionObject.H"

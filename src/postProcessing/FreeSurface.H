@@ -1,8 +1,21 @@
-// `type freeSurface;` the water surface line y(x), written to
-// postProcessing/<name>/<time>/freeSurface.xy. Criterion: in each column x the surface is the
-// highest y where the water's Shepard sum sum_b V_b W(x - x_b) equals `threshold` (0.5: half the
-// kernel is water), bracketed on a vertical scan of step dp/4 and refined with Brent's method.
-// Columns without water are left out.
+/*---------------------------------------------------------------------------*\
+Description
+    `type freeSurface;` the water surface line y(x), written to
+    postProcessing/<name>/<time>/freeSurface.xy. In each column x the surface is the highest y
+    where the water's Shepard sum sum_b V_b W(x - x_b) equals `threshold` (0.5: half the kernel is
+    water), bracketed on a vertical scan of step dp/4 and refined with Brent's method (GSL).
+    Columns without water are left out.
+
+Usage
+    surface
+    {
+        type            freeSurface;
+        xRange          (0 5);      // default: the domain
+        spacing         0.05;       // between columns, default dp
+        threshold       0.5;
+        writeInterval   1;
+    }
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FunctionObject.H"

@@ -1,6 +1,9 @@
-// SPH interpolation of the water's fields at an arbitrary point, Shepard-normalised, over fluid
-// (and buffer) particles together with the dummy wall particles, so that a point at a wall still
-// reads the wall's extrapolated pressure. Volumes are m/rho.
+/*---------------------------------------------------------------------------*\
+Description
+    SPH interpolation of the water's fields at an arbitrary point, Shepard-normalised, over fluid
+    (and buffer) particles together with the dummy wall particles, so that a point at a wall still
+    reads the wall's extrapolated pressure. Volumes are m/rho.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "RateEvaluator.H"

@@ -1,6 +1,19 @@
-// `type probes;` SPH-interpolated p and U at fixed points, in OpenFOAM's probes layout:
-// postProcessing/<name>/<startTime>/p and .../U. A probe in a dry spot (see PointSample::wet)
-// reports the air's gauge pressure 0 and velocity (0 0 0).
+/*---------------------------------------------------------------------------*\
+Description
+    `type probes;` SPH-interpolated p and U at fixed points, in OpenFOAM's probes layout:
+    postProcessing/<name>/<startTime>/p and .../U (docs/model.md section 6). A probe in a dry
+    spot (PointSample::wet) reports the air's gauge pressure 0 and velocity (0 0 0). Probes beside
+    or below every particle are refused before the run, probes above them all are warned of.
+
+Usage
+    gauges
+    {
+        type            probes;
+        fields          (p U);
+        probeLocations  ((2.5 1 0) (2.5 5 0));
+        writeInterval   0.5;
+    }
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FunctionObject.H"

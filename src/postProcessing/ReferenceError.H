@@ -1,15 +1,23 @@
-// `type referenceError;` how far the run is from seepPotentialFoam's steady solution of the same
-// case (postProcessing/seepPotentialFoam/head.vti, which must exist): at each write, one line of
-// postProcessing/<name>/<startTime>/referenceError.dat with, in metres,
-//   surfaceRMS, surfaceMax  the free surface (water Shepard sum 0.5, as `freeSurface`) against the
-//                           reference on `columns` columns evenly over the soil block (default
-//                           100; a dry column counts as a surface on the base);
-//   surfaceMean             the mean signed difference (negative: the run's surface is low);
-//   faceError               the same difference in the column half a spacing inside the seepage face
-//                           (the run's exit point, next to the reference's);
-//   headRMS                 the pore pressure head p/(rho0 g) of the water particles in the soil
-//                           block below the reference surface against the reference's.
-// The convergence scripts (etc/RunFunctions: sphConvergence) read this file.
+/*---------------------------------------------------------------------------*\
+Description
+    `type referenceError;` how far the run is from seepPotentialFoam's steady solution of the
+    same case (postProcessing/seepPotentialFoam/head.vti, which must exist): at each write, one
+    line of postProcessing/<name>/<startTime>/referenceError.dat with, in metres,
+
+        surfaceRMS, surfaceMax  the free surface (water Shepard sum 0.5, as freeSurface) against
+                                the reference on `columns` columns evenly over the soil block
+                                (default 100; a dry column counts as a surface on the base)
+        surfaceMean             the mean signed difference (negative: the run's surface is low)
+        faceError               the same difference in the column half a spacing inside the
+                                seepage face (the run's exit point, next to the reference's)
+        headRMS                 the pore pressure head p/(rho0 g) of the water particles in the
+                                soil block below the reference surface against the reference's
+
+    The convergence scripts (etc/RunFunctions: sphConvergence) read this file.
+
+Usage
+    referenceError { type referenceError; columns 100; threshold 0.5; writeInterval 1; }
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FunctionObject.H"

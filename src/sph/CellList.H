@@ -1,10 +1,13 @@
-// Cell-linked neighbour list: a uniform grid of cells 1/Reach of the kernel support wide,
-// particles bucketed by cell with a counting sort, so that the neighbours of a point are found in
-// the (2 Reach + 1)^D cells around it. Reach 2 (the water, the soil): in 2-D 25 h^2 of area
-// against 36 h^2 for 3x3 cells of the full support, fewer candidates per neighbour. Reach 1 (the
-// walls, a thin band over a large box): a quarter of the cells to store (in the matched dam break
-// Reach 2 took 3.9 MB for 12 000 wall particles) and 9 cells instead of 25 to look into where
-// there is no wall. build() allocates only when the particle count or the grid grows.
+/*---------------------------------------------------------------------------*\
+Description
+    Cell-linked neighbour list: a uniform grid of cells 1/Reach of the kernel support wide,
+    particles bucketed by cell with a counting sort, so that the neighbours of a point are found in
+    the (2 Reach + 1)^D cells around it. Reach 2 (the water, the soil): in 2-D 25 h^2 of area
+    against 36 h^2 for 3x3 cells of the full support, fewer candidates per neighbour. Reach 1 (the
+    walls, a thin band over a large box): a quarter of the cells to store (in the matched dam break
+    Reach 2 took 3.9 MB for 12 000 wall particles) and 9 cells instead of 25 to look into where
+    there is no wall. build() allocates only when the particle count or the grid grows.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Vector.H"

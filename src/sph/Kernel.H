@@ -1,6 +1,9 @@
-// Smoothing kernels W(r, h) with compact support r < 2h, q = r/h.
-// Each kernel gives W(r) and F(r) = (dW/dr)/r, so that grad_a W_ab = F(r_ab) * (x_a - x_b)
-// without dividing by r (F stays finite at r = 0).
+/*---------------------------------------------------------------------------*\
+Description
+    Smoothing kernels W(r, h) with compact support r < 2h, q = r/h.
+    Each kernel gives W(r) and F(r) = (dW/dr)/r, so that grad_a W_ab = F(r_ab) * (x_a - x_b)
+    without dividing by r (F stays finite at r = 0).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <cmath>

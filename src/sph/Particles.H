@@ -1,8 +1,11 @@
-// The three particle sets, each a structure of arrays (one std::vector per field).
-//  - FluidParticles: everything that moves with the water: fluid particles and the inlet/outlet
-//    buffer particles (whose state is imposed, not integrated).
-//  - WallParticles: fixed dummy particles whose pressure follows the fluid (Adami et al. 2012).
-//  - SoilParticles: fixed soil skeleton; the fluid only reads porosity and drag coefficients.
+/*---------------------------------------------------------------------------*\
+Description
+    The three particle sets, each a structure of arrays (one std::vector per field).
+     - FluidParticles: everything that moves with the water: fluid particles and the inlet/outlet
+       buffer particles (whose state is imposed, not integrated).
+     - WallParticles: fixed dummy particles whose pressure follows the fluid (Adami et al. 2012).
+     - SoilParticles: fixed soil skeleton; the fluid only reads porosity and drag coefficients.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Vector.H"

@@ -1,4 +1,7 @@
-// Small fixed-size vectors for positions and velocities; D is the space dimension (2 or 3).
+/*---------------------------------------------------------------------------*\
+Description
+    Small fixed-size vectors for positions and velocities; D is the space dimension (2 or 3).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <Eigen/Core>

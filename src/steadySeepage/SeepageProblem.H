@@ -1,7 +1,10 @@
-// The steady free-surface seepage problem that seepPotentialFoam solves: a rectangular soil block
-// of width L on an impermeable base, water at level H1 against its upstream face (x = 0) and at
-// H2 < H1 against its downstream face (x = L); above H2 the downstream face is a seepage face.
-// Coordinates are the block's own: x from its upstream face, y from its base.
+/*---------------------------------------------------------------------------*\
+Description
+    The steady free-surface seepage problem that seepPotentialFoam solves: a rectangular soil block
+    of width L on an impermeable base, water at level H1 against its upstream face (x = 0) and at
+    H2 < H1 against its downstream face (x = L); above H2 the downstream face is a seepage face.
+    Coordinates are the block's own: x from its upstream face, y from its base.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,9 @@
-// A steady seepage solution on a rectangular grid of nodes over [0, L] x [0, H1] (the wet region
-// never rises above H1), whichever method produced it, and what is derived from it: the Darcy
-// velocity, the discharge through vertical sections, the free surface and its exit point.
+/*---------------------------------------------------------------------------*\
+Description
+    A steady seepage solution on a rectangular grid of nodes over [0, L] x [0, H1] (the wet region
+    never rises above H1), whichever method produced it, and what is derived from it: the Darcy
+    velocity, the discharge through vertical sections, the free surface and its exit point.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "SeepageProblem.H"

@@ -1,7 +1,10 @@
-// head.vti: a steady solution as VTK image data, for ParaView and for seepSphFoam's start from the
-// steady state. Point arrays h (head in case coordinates), psi (pressure head), p (rho0 g psi),
-// U (Darcy velocity); field data surfaceX, surfaceY (the free surface, block coordinates) and
-// exitHeight. The origin is the soil block's upstream bottom corner (x0, y0).
+/*---------------------------------------------------------------------------*\
+Description
+    head.vti: a steady solution as VTK image data, for ParaView and for seepSphFoam's start from the
+    steady state. Point arrays h (head in case coordinates), psi (pressure head), p (rho0 g psi),
+    U (Darcy velocity); field data surfaceX, surfaceY (the free surface, block coordinates) and
+    exitHeight. The origin is the soil block's upstream bottom corner (x0, y0).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "SteadySolution.H"

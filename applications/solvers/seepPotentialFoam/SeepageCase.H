@@ -1,11 +1,14 @@
-// What seepPotentialFoam reads from a case: the dam geometry and soil from the same dictionaries
-// that blockParticles and seepSphFoam read (system/blockParticlesDict, constant/porousProperties,
-// constant/transportProperties, constant/g), and its own controls from system/seepPotentialDict
-// (optional):
-//   cells          (nx ny);        grid over the soil block's width and the upstream depth H1
-//   method         trialSurface;   trialSurface (any law) | Baiocchi (Darcy law only)
-//   tolerance      1e-8;           surface change per iteration, relative to H1
-//   maxIterations  20000;          per trial exit point
+/*---------------------------------------------------------------------------*\
+Description
+    What seepPotentialFoam reads from a case: the dam geometry and soil from the same dictionaries
+    that blockParticles and seepSphFoam read (system/blockParticlesDict, constant/porousProperties,
+    constant/transportProperties, constant/g), and its own controls from system/seepPotentialDict
+    (optional):
+      cells          (nx ny);        grid over the soil block's width and the upstream depth H1
+      method         trialSurface;   trialSurface (any law) | Baiocchi (Darcy law only)
+      tolerance      1e-8;           surface change per iteration, relative to H1
+      maxIterations  20000;          per trial exit point
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "MappedFreeSurfaceSolver.H"

@@ -1,7 +1,10 @@
-// What seepPotentialFoam writes to postProcessing/seepPotentialFoam/ (case coordinates):
-//   freeSurface.xy  the free surface, `#  x  y` columns like the freeSurface function object's
-//   seepage.dat     discharge, exit point, seepage face, method, grid, iterations, time (key value)
-//   head.vti        the grid for ParaView and for the start from the steady state (SteadySolutionFile.H)
+/*---------------------------------------------------------------------------*\
+Description
+    What seepPotentialFoam writes to postProcessing/seepPotentialFoam/ (case coordinates):
+      freeSurface.xy  the free surface, `#  x  y` columns like the freeSurface function object's
+      seepage.dat     discharge, exit point, seepage face, method, grid, iterations, time (key value)
+      head.vti        the grid for ParaView and for the start from the steady state (SteadySolutionFile.H)
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "SeepageCase.H"

@@ -1,8 +1,11 @@
-// What seepSphFoam prints: an OpenFOAM-style step summary every logInterval steps, when
-// standard error is a terminal a progress line with the estimated time left, and at the end the
-// run's speed: particle-steps per second (all particles: water, buffer, wall and soil, as
-// DualSPHysics counts them), microseconds per step, peak memory per particle, and the wall time
-// spent writing time directories and VTK frames.
+/*---------------------------------------------------------------------------*\
+Description
+    What seepSphFoam prints: an OpenFOAM-style step summary every logInterval steps, when
+    standard error is a terminal a progress line with the estimated time left, and at the end the
+    run's speed: particle-steps per second (all particles: water, buffer, wall and soil, as
+    DualSPHysics counts them), microseconds per step, peak memory per particle, and the wall time
+    spent writing time directories and VTK frames.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"

@@ -1,6 +1,9 @@
-// Everything seepSphFoam reads before its time loop, and how it writes a time.
-// The constructor reads and checks every dictionary and the start time directory; it writes
-// nothing, so that a bad input leaves the case as it was.
+/*---------------------------------------------------------------------------*\
+Description
+    Everything seepSphFoam reads before its time loop, and how it writes a time.
+    The constructor reads and checks every dictionary and the start time directory; it writes
+    nothing, so that a bad input leaves the case as it was.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "CaseSettings.H"

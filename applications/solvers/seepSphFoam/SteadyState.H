@@ -1,13 +1,16 @@
-// stopAt steadyState (RunControls.H): decides when a run has reached its steady state, over the
-// width of xRange (else the soil's, else the domain's). Every step it samples the discharge
-// through three vertical sections at 1/4, 1/2 and 3/4 of that width (SectionFlow's estimate from
-// the particles); at every check, `interval` s apart, it compares the sections' means over the
-// interval with each other and with the previous check's, and the free surface (FreeSurface's
-// columns, spacing dp) with the previous check's. Steady when the three sections agree within
-// `discharge` (the water held neither grows nor shrinks), their mean changed by at most
-// `discharge` (relative), and the surface moved by at most `surface` m RMS, `checks` times in a
-// row. (The inlet/outlet counters are too coarse for this: a particle's volume dp^2 crossing in
-// an interval of 5 s is 5 % of the Darcy dam's discharge at dp = 0.5 m.)
+/*---------------------------------------------------------------------------*\
+Description
+    stopAt steadyState (RunControls.H): decides when a run has reached its steady state, over the
+    width of xRange (else the soil's, else the domain's). Every step it samples the discharge
+    through three vertical sections at 1/4, 1/2 and 3/4 of that width (SectionFlow's estimate from
+    the particles); at every check, `interval` s apart, it compares the sections' means over the
+    interval with each other and with the previous check's, and the free surface (FreeSurface's
+    columns, spacing dp) with the previous check's. Steady when the three sections agree within
+    `discharge` (the water held neither grows nor shrinks), their mean changed by at most
+    `discharge` (relative), and the surface moved by at most `surface` m RMS, `checks` times in a
+    row. (The inlet/outlet counters are too coarse for this: a particle's volume dp^2 crossing in
+    an interval of 5 s is 5 % of the Darcy dam's discharge at dp = 0.5 m.)
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "RateEvaluator.H"

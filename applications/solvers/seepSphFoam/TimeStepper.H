@@ -1,8 +1,11 @@
-// One step of seepSphFoam's algorithm: the water sorted by cell every sortInterval steps, the
-// boundary levels at the current time, the rates, the adaptive time step (shortened to land on
-// the next write time), the update (symplectic: predictor, rates at the half step, corrector;
-// Verlet: one update), isolated droplets back to rest density, the exchange with the inlet and
-// outlet buffers; then the case's time and step count move on. The run and the dry run share it.
+/*---------------------------------------------------------------------------*\
+Description
+    One step of seepSphFoam's algorithm: the water sorted by cell every sortInterval steps, the
+    boundary levels at the current time, the rates, the adaptive time step (shortened to land on
+    the next write time), the update (symplectic: predictor, rates at the half step, corrector;
+    Verlet: one update), isolated droplets back to rest density, the exchange with the inlet and
+    outlet buffers; then the case's time and step count move on. The run and the dry run share it.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Droplets.H"

@@ -1,24 +1,27 @@
-// Inlet and outlet buffers (docs/model.md section 5): each stands for a reservoir at
-// rest whose free surface is at `level`, beyond a plane normal to x. The buffer is a band
-// `layers * dp` deep behind the plane, filled up to the level (or a lid `top`). Its particles are
-// not integrated: they carry the hydrostatic pressure of the level and move along x with the
-// water's velocity just in front of the plane (the water decides how much flows, the reservoir
-// holds the level).
-// After each step (OpenBoundaryCondition.H), the same rules for inlet and outlet:
-//  - a buffer particle that crossed the plane into the domain becomes water (counted in);
-//  - water that crossed the plane into the reservoir joins the buffer (counted out) and moves
-//    with it, so back-flow is taken up as it would be by a reservoir, and given back unchanged;
-//  - buffer particles that pass the buffer's far end are removed, and each row of the buffer is
-//    refilled at its far end where its rearmost particle has moved a spacing away from it.
-// Every particle of a row gets the same velocity, so a row is a rigid lattice and the refills land
-// exactly a spacing behind. (docs/stability.md, "The open inlet": the designs this one replaced,
-// and its measured reservoir level and inflow against outflow on the Darcy dam.)
-// A level that varies in time (`levelTable`, e.g. a rapid drawdown) is set at the start of each
-// step: the buffer's pressure follows it, rows above it are no longer refilled, so the water above
-// it drains back through the plane and out at the buffer's far end.
-// Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
-// -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
-// and in the log and flowRate, inflow counts at inlets and outflow at outlets.
+/*---------------------------------------------------------------------------*\
+Description
+    Inlet and outlet buffers (docs/model.md section 5): each stands for a reservoir at
+    rest whose free surface is at `level`, beyond a plane normal to x. The buffer is a band
+    `layers * dp` deep behind the plane, filled up to the level (or a lid `top`). Its particles are
+    not integrated: they carry the hydrostatic pressure of the level and move along x with the
+    water's velocity just in front of the plane (the water decides how much flows, the reservoir
+    holds the level).
+    After each step (OpenBoundaryCondition.H), the same rules for inlet and outlet:
+     - a buffer particle that crossed the plane into the domain becomes water (counted in);
+     - water that crossed the plane into the reservoir joins the buffer (counted out) and moves
+       with it, so back-flow is taken up as it would be by a reservoir, and given back unchanged;
+     - buffer particles that pass the buffer's far end are removed, and each row of the buffer is
+       refilled at its far end where its rearmost particle has moved a spacing away from it.
+    Every particle of a row gets the same velocity, so a row is a rigid lattice and the refills land
+    exactly a spacing behind. (docs/stability.md, "The open inlet": the designs this one replaced,
+    and its measured reservoir level and inflow against outflow on the Darcy dam.)
+    A level that varies in time (`levelTable`, e.g. a rapid drawdown) is set at the start of each
+    step: the buffer's pressure follows it, rows above it are no longer refilled, so the water above
+    it drains back through the plane and out at the buffer's far end.
+    Inlet and outlet differ only in which side of the plane the reservoir lies: `direction` (+1 or
+    -1 along x) is the flow direction, the inlet's reservoir is upstream, the outlet's downstream,
+    and in the log and flowRate, inflow counts at inlets and outflow at outlets.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Particles.H"

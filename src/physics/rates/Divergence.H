@@ -1,7 +1,10 @@
-// A run that cannot go on: a water particle whose state is not finite, whose density left the
-// band that weak compressibility allows, or that escaped the domain. The error names the
-// particle, where it is and what it carries; explainDivergence adds the rates of its terms, the
-// largest of each first (the term that blew up).
+/*---------------------------------------------------------------------------*\
+Description
+    A run that cannot go on: a water particle whose state is not finite, whose density left the
+    band that weak compressibility allows, or that escaped the domain. The error names the
+    particle, where it is and what it carries; explainDivergence adds the rates of its terms, the
+    largest of each first (the term that blew up).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FluidForces.H"

@@ -1,4 +1,7 @@
-// The numerical choices of system/sphSchemes.
+/*---------------------------------------------------------------------------*\
+Description
+    The numerical choices of system/sphSchemes.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Kernel.H"

@@ -1,10 +1,13 @@
-// What the fluid needs from the fixed soil (docs/model.md section 2):
-//   S_a   = sum_j V_j W_aj                       soil Shepard sum (1 inside, 0 outside the soil)
-//   phi_a = sum_j V_j phi_j W_aj / S_a            porosity, paper eq. (17); 1 where S_a = 0
-//   and the drag coefficients mu/k and beta interpolated the same way, so that the drag
-//   acceleration, paper eq. (15) third sum with fixed soil, is  -S_a (mu/(k rho_a) + beta |v_a|) v_a.
-// In a uniform soil the interpolated coefficients equal those of eq. (16) at phi_a; where zones
-// meet, interpolating the coefficients keeps each zone's own law (the paper is silent there).
+/*---------------------------------------------------------------------------*\
+Description
+    What the fluid needs from the fixed soil (docs/model.md section 2):
+      S_a   = sum_j V_j W_aj                       soil Shepard sum (1 inside, 0 outside the soil)
+      phi_a = sum_j V_j phi_j W_aj / S_a            porosity, paper eq. (17); 1 where S_a = 0
+      and the drag coefficients mu/k and beta interpolated the same way, so that the drag
+      acceleration, paper eq. (15) third sum with fixed soil, is  -S_a (mu/(k rho_a) + beta |v_a|) v_a.
+    In a uniform soil the interpolated coefficients equal those of eq. (16) at phi_a; where zones
+    meet, interpolating the coefficients keeps each zone's own law (the paper is silent there).
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"

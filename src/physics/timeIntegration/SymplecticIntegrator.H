@@ -1,15 +1,18 @@
-// Symplectic position-Verlet scheme (Leimkuhler et al. 1996; as in DualSPHysics), second order,
-// two rate evaluations per step:
-//   predictor: x* = x + dt/2 v, v* = v + dt/2 a(n), rho* = rho + dt/2 drho(n)
-//   corrector: v' = v + dt a(*), x' = x + dt (v + v')/2,
-//              rho' = rho (2 - eps)/(2 + eps), eps = -drho(*)/rho* dt
-// Buffer particles are not integrated: they move with their imposed velocity.
-// With the drag integrated exactly (exactDrag; a(n) then leaves the drag out), each velocity
-// update solves dv/dt = a - lambda v over its interval tau with a and the drag decay rate lambda
-// (SoilCoupling.H: dragRate, taken at the state the rates were evaluated at) held fixed:
-//   v(tau) = v e^(-lambda tau) + a (1 - e^(-lambda tau)) / lambda,
-// stable for any lambda tau, the same steady balance a = lambda v as the explicit drag, and the
-// explicit update where lambda tau is small.
+/*---------------------------------------------------------------------------*\
+Description
+    Symplectic position-Verlet scheme (Leimkuhler et al. 1996; as in DualSPHysics), second order,
+    two rate evaluations per step:
+      predictor: x* = x + dt/2 v, v* = v + dt/2 a(n), rho* = rho + dt/2 drho(n)
+      corrector: v' = v + dt a(*), x' = x + dt (v + v')/2,
+                 rho' = rho (2 - eps)/(2 + eps), eps = -drho(*)/rho* dt
+    Buffer particles are not integrated: they move with their imposed velocity.
+    With the drag integrated exactly (exactDrag; a(n) then leaves the drag out), each velocity
+    update solves dv/dt = a - lambda v over its interval tau with a and the drag decay rate lambda
+    (SoilCoupling.H: dragRate, taken at the state the rates were evaluated at) held fixed:
+      v(tau) = v e^(-lambda tau) + a (1 - e^(-lambda tau)) / lambda,
+    stable for any lambda tau, the same steady balance a = lambda v as the explicit drag, and the
+    explicit update where lambda tau is small.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "SoilCoupling.H"

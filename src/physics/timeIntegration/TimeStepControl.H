@@ -1,10 +1,13 @@
-// Adaptive time step: the smallest of four stability limits, each scaled by its coefficient
-// from controlDict (maxCo, maxForceCo, maxViscousCo, maxDragCo):
-//   courant  C h / max(c_a + |v_a|)          acoustic CFL, c_a = c0 (rho_a/rho0)^((gamma-1)/2)
-//   force    C sqrt(h / max|dv_a/dt|)
-//   viscous  C h^2 rho0 / mu                  laminar viscosity only
-//   drag     C / max lambda_a,  lambda_a = S_a (mu/(k rho_a) + 2 beta |v_a|): the decay rate of the
-//            explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only
+/*---------------------------------------------------------------------------*\
+Description
+    Adaptive time step: the smallest of four stability limits, each scaled by its coefficient
+    from controlDict (maxCo, maxForceCo, maxViscousCo, maxDragCo):
+      courant  C h / max(c_a + |v_a|)          acoustic CFL, c_a = c0 (rho_a/rho0)^((gamma-1)/2)
+      force    C sqrt(h / max|dv_a/dt|)
+      viscous  C h^2 rho0 / mu                  laminar viscosity only
+      drag     C / max lambda_a,  lambda_a = S_a (mu/(k rho_a) + 2 beta |v_a|): the decay rate of the
+               explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "Divergence.H"

@@ -1,24 +1,27 @@
-// Verlet scheme of Monaghan (1989), as in DualSPHysics: one rate evaluation per step,
-//   v(n+1) = v(n-1) + (dt(n-1) + dt(n)) a(n),   rho(n+1) = rho(n-1) + (dt(n-1) + dt(n)) drho(n),
-//   x(n+1) = x(n) + dt v(n) + dt^2/2 a(n),
-// and every `eulerInterval`-th step (and the first, which has no n-1 state) the Euler step
-//   v(n+1) = v(n) + dt a(n),  rho(n+1) = rho(n) + dt drho(n),
-// which couples the two interleaved leapfrog sequences that the centred update would otherwise
-// let drift apart. DualSPHysics writes 2 dt for the centred interval; with the adaptive step the
-// interval from t(n-1) to t(n+1) is dt(n-1) + dt(n), which is what is used here (equal for a
-// constant step).
-// Unlike DualSPHysics, the density diffusion D enters the centred update lagged, at the state
-// n-1 it is added to: rho(n+1) = rho(n-1) + tau (drho(n) - D(n) + D(n-1)). A centred update of a
-// damping term -lambda rho has a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1;
-// for the diffusion lambda dt reaches about 4.5 delta at the Courant step (Wendland C6 at
-// h = 1.5 dp: lambda <= 4 delta h c0 * 2 pi W(0), dt = 0.2 h / c0), and the centred form
-// diverged within 0.2 s in the hydrostatic tank (delta 0.1) even with an Euler step every 40.
-// Lagged, each leapfrog sequence damps its own: rho(n+1) = (1 - 2 lambda dt) rho(n-1), stable
-// for lambda dt < 1.
-// With the drag integrated exactly (exactDrag; a(n) then leaves the drag out) the velocity
-// update decays over its interval like the symplectic one (SymplecticIntegrator.H), and the
-// position moves by the exact displacement of that decay (decayingDisplacement).
-// Buffer particles are not integrated: they move with their imposed velocity.
+/*---------------------------------------------------------------------------*\
+Description
+    Verlet scheme of Monaghan (1989), as in DualSPHysics: one rate evaluation per step,
+      v(n+1) = v(n-1) + (dt(n-1) + dt(n)) a(n),   rho(n+1) = rho(n-1) + (dt(n-1) + dt(n)) drho(n),
+      x(n+1) = x(n) + dt v(n) + dt^2/2 a(n),
+    and every `eulerInterval`-th step (and the first, which has no n-1 state) the Euler step
+      v(n+1) = v(n) + dt a(n),  rho(n+1) = rho(n) + dt drho(n),
+    which couples the two interleaved leapfrog sequences that the centred update would otherwise
+    let drift apart. DualSPHysics writes 2 dt for the centred interval; with the adaptive step the
+    interval from t(n-1) to t(n+1) is dt(n-1) + dt(n), which is what is used here (equal for a
+    constant step).
+    Unlike DualSPHysics, the density diffusion D enters the centred update lagged, at the state
+    n-1 it is added to: rho(n+1) = rho(n-1) + tau (drho(n) - D(n) + D(n-1)). A centred update of a
+    damping term -lambda rho has a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1;
+    for the diffusion lambda dt reaches about 4.5 delta at the Courant step (Wendland C6 at
+    h = 1.5 dp: lambda <= 4 delta h c0 * 2 pi W(0), dt = 0.2 h / c0), and the centred form
+    diverged within 0.2 s in the hydrostatic tank (delta 0.1) even with an Euler step every 40.
+    Lagged, each leapfrog sequence damps its own: rho(n+1) = (1 - 2 lambda dt) rho(n-1), stable
+    for lambda dt < 1.
+    With the drag integrated exactly (exactDrag; a(n) then leaves the drag out) the velocity
+    update decays over its interval like the symplectic one (SymplecticIntegrator.H), and the
+    position moves by the exact displacement of that decay (decayingDisplacement).
+    Buffer particles are not integrated: they move with their imposed velocity.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "SoilCoupling.H"

@@ -1,9 +1,12 @@
-// Impermeable walls, kinematically. The walls are lattices of dummy particles: the solid is the
-// union of their cells of side dp. Their pressure (WallPressure.H) keeps water out in all but the
-// hardest impacts; where it does not, a particle that ended a step inside a cell is put back on
-// the face it crossed, with its velocity across that face removed (v . n = 0, the wall's
-// condition). The particle is removed (and counted) only where it cannot be put back. The case
-// that needs it is in docs/stability.md, "Dam break hitting a wall".
+/*---------------------------------------------------------------------------*\
+Description
+    Impermeable walls, kinematically. The walls are lattices of dummy particles: the solid is the
+    union of their cells of side dp. Their pressure (WallPressure.H) keeps water out in all but the
+    hardest impacts; where it does not, a particle that ended a step inside a cell is put back on
+    the face it crossed, with its velocity across that face removed (v . n = 0, the wall's
+    condition). The particle is removed (and counted) only where it cannot be put back. The case
+    that needs it is in docs/stability.md, "Dam break hitting a wall".
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"

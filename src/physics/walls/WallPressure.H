@@ -1,7 +1,10 @@
-// Dummy-wall state from the surrounding fluid (Adami, Hu and Adams 2012, eq. 27 with a fixed wall):
-//   p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,  rho_w = EOS^-1(p_w)
-// and the no-slip velocity the viscous term sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
-// Negative wall pressure is cut to zero so that a free surface does not stick to the wall.
+/*---------------------------------------------------------------------------*\
+Description
+    Dummy-wall state from the surrounding fluid (Adami, Hu and Adams 2012, eq. 27 with a fixed wall):
+      p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,  rho_w = EOS^-1(p_w)
+    and the no-slip velocity the viscous term sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
+    Negative wall pressure is cut to zero so that a free surface does not stick to the wall.
+\*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"
