@@ -3,6 +3,8 @@
 // and run a small hand-written scanner over it (std::from_chars, no iostreams per token).
 #include "FieldFile.H"
 
+#include "AtomicFile.H"
+
 #include "Dictionary.H" // seep::InputError
 
 #include <algorithm>

@@ -14,8 +14,6 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "AtomicFile.H"
-
 #include <array>
 #include <filesystem>
 #include <functional>

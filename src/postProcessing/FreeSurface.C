@@ -1,5 +1,6 @@
 #include "FreeSurface.H"
 
+#include "FieldFile.H"
 #include "Interpolation.H"
 
 #include <gsl/gsl_errno.h>

@@ -1,5 +1,7 @@
 #include "FunctionObject.H"
 
+#include "FieldFile.H"
+
 #include <algorithm>
 #include <limits>
 #include <sstream>

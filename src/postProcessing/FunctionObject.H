@@ -23,7 +23,6 @@ Usage
 #pragma once
 
 #include "Dictionary.H"
-#include "FieldFile.H"
 #include "RateEvaluator.H"
 #include "RunTimeSelectionTable.H"
 #include "System.H"

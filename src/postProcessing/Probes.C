@@ -1,5 +1,7 @@
 #include "Probes.H"
 
+#include "Interpolation.H"
+
 #include <iomanip>
 #include <sstream>
 

@@ -17,7 +17,6 @@ Usage
 #pragma once
 
 #include "FunctionObject.H"
-#include "Interpolation.H"
 
 #include "TimeSeriesFile.H"
 

@@ -4,7 +4,6 @@
 // the answer for a user who needs only the steady state, and the reference for the SPH run.
 #include "Arguments.H"
 #include "BaiocchiSolver.H"
-#include "Dictionary.H"
 #include "MappedFreeSurfaceSolver.H"
 #include "SeepageCase.H"
 #include "SteadyOutput.H"

@@ -9,7 +9,6 @@ Description
 #pragma once
 
 #include "System.H"
-#include "TimeStepControl.H"
 
 #include <chrono>
 #include <ctime>

@@ -1,5 +1,6 @@
 #include "SolverCase.H"
 
+#include "AtomicFile.H"
 #include "SystemBuilder.H"
 #include "TimeDirectories.H"
 

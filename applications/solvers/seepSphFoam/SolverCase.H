@@ -9,7 +9,6 @@ Description
 #include "CaseSettings.H"
 #include "FunctionObject.H"
 #include "ParticleBlocks.H"
-#include "ParticleTable.H"
 #include "RateEvaluator.H"
 #include "RunControls.H"
 #include "VtkWriter.H"
