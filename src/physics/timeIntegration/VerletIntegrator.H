@@ -13,8 +13,8 @@ Description
     n-1 it is added to: rho(n+1) = rho(n-1) + tau (drho(n) - D(n) + D(n-1)). A centred update of a
     damping term -lambda rho has a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1;
     for the diffusion lambda dt reaches about 4.5 delta at the Courant step (Wendland C6 at
-    h = 1.5 dp: lambda <= 4 delta h c0 * 2 pi W(0), dt = 0.2 h / c0), and the centred form
-    diverged within 0.2 s in the hydrostatic tank (delta 0.1) even with an Euler step every 40.
+    h = 1.5 dp: lambda <= 4 delta h c0 * 2 pi W(0), dt = 0.2 h / c0), so the centred form grows
+    even with an Euler step every 40 (docs/stability.md, Verlet time integration).
     Lagged, each leapfrog sequence damps its own: rho(n+1) = (1 - 2 lambda dt) rho(n-1), stable
     for lambda dt < 1.
     With the drag integrated exactly (exactDrag; a(n) then leaves the drag out) the velocity
