@@ -58,8 +58,6 @@ public:
         return t;
     }
 
-    static bool has(const std::string& type) { return table().count(type) > 0; }
-
     // The constructor of the type named by d's `keyword`; an unknown one fails at its file and line.
     static const Constructor& select(const Dictionary& d, const std::string& keyword = "type")
     {

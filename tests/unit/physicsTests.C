@@ -1,5 +1,6 @@
 // Equation of state, drag law and the soil interpolation (paper eq. 5, 7-8, 16-17 as corrected
 // in docs/model.md).
+#include "Dictionary.H"
 #include "DragLaw.H"
 #include "EquationOfState.H"
 #include "Exchange.H"
@@ -10,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <set>
 
 using namespace seep;
 
@@ -356,4 +359,46 @@ TEST(BoundaryConditions, ANewConditionIsOneType)
     ASSERT_EQ(sys.fluid.size(), 3u);
     EXPECT_EQ(sys.fluid.id[2], 4);
     EXPECT_DOUBLE_EQ(sys.counters.volumeOut, 2 * 10.0 / 1000.0);
+}
+
+// A term with a setting of its own reads it from its keyword's entry of system/sphSchemes
+// (SchemeSettings::dictionary), and the list's keywords are what readSchemes accepts besides its own.
+namespace {
+
+struct WeightedCount
+{
+    static constexpr const char* name = "weighted count";
+    static constexpr RateSlot slot = RateSlot::acceleration;
+    static constexpr unsigned actsOn = water;
+    static constexpr bool splitBySet = false;
+    static constexpr const char* keyword = "weightedCount";
+    double weight = 0.0;
+    static WeightedCount make(const TermContext& c)
+    {
+        const Dictionary* d = c.schemes.dictionary.get();
+        return {d && d->found(keyword) ? d->subDict(keyword).get<double>("weight") : 0.0};
+    }
+    bool active() const { return weight != 0.0; }
+    template<int D>
+    void add(const Pair<D>&, Rates<D>& R) const
+    {
+        R.dvdt[1] += weight;
+    }
+};
+
+} // namespace
+
+TEST(FusedPass, ATermReadsItsOwnEntry)
+{
+    using Terms = std::tuple<Continuity, WeightedCount>;
+    EXPECT_EQ(termKeywords<Terms>(), std::set<std::string>{"weightedCount"});
+    EXPECT_EQ(termKeywords<WeaklyCompressibleTerms>(), (std::set<std::string>{"densityDiffusion", "viscosity"}));
+    SchemeSettings schemes;
+    const TaitEquationOfState eos;
+    const TermContext none{schemes, 0.15, eos, 1e-3, Vec<3>::Zero()};
+    EXPECT_FALSE(WeightedCount::make(none).active()); // no dictionary: its default, off
+    schemes.dictionary =
+        std::make_shared<const Dictionary>(Dictionary::parse("weightedCount { weight 2.5; }\n", "system/sphSchemes"));
+    const TermContext given{schemes, 0.15, eos, 1e-3, Vec<3>::Zero()};
+    EXPECT_EQ(WeightedCount::make(given).weight, 2.5);
 }

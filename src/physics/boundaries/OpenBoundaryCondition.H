@@ -48,7 +48,6 @@ public:
     explicit OpenBoundaryCondition(const OpenBoundary& b) : b_(b) {}
 
     const std::string& name() const override { return b_.name; }
-    const OpenBoundary& boundary() const { return b_; }
 
     // The level of a levelTable for the step that starts at `time`.
     void startStep(System<D>&, double time) override { b_.level = b_.levelAt(time); }
@@ -122,7 +121,7 @@ public:
 
     // Keeps each row of a buffer full at its far end: where the rearmost particle of a row has moved
     // a spacing or more away from the far end, particles are added a spacing behind it. A row moves
-    // rigidly (imposeBufferState), so it stays a lattice; water that joined the buffer at the plane
+    // rigidly (imposeState), so it stays a lattice; water that joined the buffer at the plane
     // moves with it and leaves again as it came, without copies (a copy per emission would pile up
     // at the far end for a particle that crosses the plane back and forth).
     void refill(System<D>& sys) override

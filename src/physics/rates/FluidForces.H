@@ -14,9 +14,9 @@ Description
         dv_a/dt    = R.dvdt + g
 
     The wall limiter: water moving away from a wall relaxes towards the rest density but not
-    beyond it (continuity alone took a splash particle leaving the dam break's lid to 0.59 rho0,
-    a tension of -0.97 B; Droplets.H): where the walls' part of d rho/dt would lower a density at
-    or below rho0, it is dropped.
+    beyond it (continuity alone would leave a splash particle in tension: docs/stability.md, dam
+    break): where the walls' part of d rho/dt would lower a density at or below rho0, it is
+    dropped.
 
     explain() sums each term on each set alone over the same pairs (the divergence report,
     rates/Divergence.H); its labels come from the terms' names and the sets' labels.
@@ -162,7 +162,16 @@ struct FluidForces
             terms);
     }
 
-    void operator()(System<D>& sys) const { pass(sys); }
+    void operator()(System<D>& sys) const
+    {
+        const double rho0 = sys.constants.eos.rho0;
+        const long n = long(sys.fluidCells.order().size());
+        const bool keepParts = sys.fluid.use().lagged; // the Verlet update treats them apart
+        const NeighbourSets<D> sets = neighbourSetsOf(sys);
+
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < n; ++k) passOver(sys, k, sets, keepParts, rho0);
+    }
 
 private:
     // The pass over the fluid particles, every call within it inlined (flatten): GCC 12 left the
@@ -189,17 +198,6 @@ private:
         }
         f.dvdt[a] = (R.dvdt + sys.g).template cast<float>();
         f.isolated[a] = !seen;
-    }
-
-    void pass(System<D>& sys) const
-    {
-        const double rho0 = sys.constants.eos.rho0;
-        const long n = long(sys.fluidCells.order().size());
-        const bool keepParts = sys.fluid.use().lagged; // the Verlet update treats them apart
-        const NeighbourSets<D> sets = neighbourSetsOf(sys);
-
-#pragma omp parallel for schedule(static)
-        for (long k = 0; k < n; ++k) passOver(sys, k, sets, keepParts, rho0);
     }
 
 public:
