@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace seep {
@@ -70,6 +71,13 @@ void checkSeparateBuffers(const std::vector<OpenBoundary>& open, const std::vect
         }
 }
 
+std::optional<Box2> readDomain(const Dictionary& d)
+{
+    if (!d.found("domain")) return std::nullopt;
+    const auto v = readCorners(d, "domain");
+    return Box2{{v[0][0], v[0][1]}, {v[1][0], v[1][1]}};
+}
+
 } // namespace
 
 std::unique_ptr<BlockType> makeBlockType(const Dictionary& b) { return BlockTypeTable::select(b, "type")(); }
@@ -79,7 +87,10 @@ std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& s
     std::vector<SoilBlock> soil;
     for (const auto& [name, b] : d.getDictList("blocks"))
         if (makeBlockType(b)->material() == BlockMaterial::soil)
-            soil.push_back({name, &soilZone(b, settings), readBox(b)});
+        {
+            const Region region = readRegion(b, readSpacing(d), readDomain(d));
+            soil.push_back({name, &soilZone(b, settings), region.bounds, region});
+        }
     return soil;
 }
 
@@ -101,11 +112,10 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
         if (auto c = type->condition(name, b, pb.dp, support)) pb.conditions.push_back(c);
     }
     checkSeparateBuffers(pb.boundaries, openDicts);
-    if (d.found("domain"))
+    if (const auto domain = readDomain(d))
     {
-        const auto v = readCorners(d, "domain");
         pb.hasDomain = true;
-        pb.domain = Box2{{v[0][0], v[0][1]}, {v[1][0], v[1][1]}};
+        pb.domain = *domain;
     }
     // last: a parameter left unused by an error in a block (`box` broken, `$damHeight` unread) is
     // reported after that error
@@ -117,7 +127,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
 {
     ParticleTable t;
     for (const auto& z : settings.zones) t.zoneNames.push_back(z.name);
-    BlockBuild build{settings, caseDir, readSpacing(d), supportLayers(settings), t, 0, {}, {}, {}, {}};
+    BlockBuild build{settings, caseDir, readSpacing(d), supportLayers(settings), t, 0, readDomain(d), {}, {}, {}, {}};
     std::vector<BlockRows> rows;
     const auto blockList = d.getDictList("blocks"); // alive to the end: build.openDicts points into it
     for (const auto& [name, b] : blockList)
@@ -130,7 +140,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
     if (!rows.empty()) rows.back().end = t.size();
     readParticleBlocks(d, settings); // the domain and the keywords, once every block has been read
     checkBlockOverlaps(t, rows, build.dp);
-    warnAboutCrest(build.open, build.soilBoxes, build.solidWalls, build.openDicts);
+    warnAboutCrest(build.open, build.soilBounds, build.solidWalls, build.openDicts);
     return t;
 }
 

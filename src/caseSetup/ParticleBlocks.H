@@ -24,6 +24,7 @@ Usage
 #include "Dictionary.H"
 #include "OpenBoundary.H"
 #include "ParticleTable.H"
+#include "Region.H"
 
 #include <filesystem>
 #include <memory>
@@ -45,7 +46,8 @@ struct SoilBlock
 {
     std::string name;
     const SoilZone* zone; // in the settings the blocks were read with
-    Box2 box;
+    Box2 box;             // its bounds
+    Region region;        // its box or polygon
 };
 
 // The soil blocks, in file order (seepPotentialFoam's geometry); their zones must exist.

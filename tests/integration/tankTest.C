@@ -4,6 +4,8 @@
 // 2026-12-14; the test passes with Verlet, the default since (docs/accuracy.md).
 #include "CaseRun.H"
 
+#include <algorithm>
+
 using namespace seep;
 using namespace seep::test;
 
@@ -115,3 +117,79 @@ TEST_P(HeldTank, SixtySeconds)
 
 INSTANTIATE_TEST_SUITE_P(TimeIntegration, HeldTank, ::testing::Values("symplectic", "Verlet"),
                          [](const auto& info) { return std::string(info.param); });
+
+// A tank with sloping sides, 1:1 on the left and 2:1 on the right (the 2:1 slope runs between the
+// lattice points, the 1:1 through them), walls as layers along the polygon's edges
+// (blocks/WallBlock.C): the water must stay at rest, and its pressure must be that of the
+// rectangular tank at the same depth, next to the slopes too.
+namespace {
+
+// Water particles in the case's first time directory.
+long waterParticles(const CaseRun& c)
+{
+    const auto type = readLabelField(c.dir() / "0/type");
+    return long(std::count(type.begin(), type.end(), 0L));
+}
+
+} // namespace
+
+TEST(HydrostaticTank, SlopingSidesHoldWaterAsVerticalOnesDo)
+{
+    const double dp = 0.04, g = 9.81, rho0 = 1000.0;
+    CaseRun sloped("tutorials/hydrostatic/tank", "slopedTank");
+    sloped.append("system/blockParticlesDict",
+                  "dp 0.04;\n"
+                  "blocks\n(\n"
+                  "    water { type fluid; polygon ((0 0) (2 0) (4 1) (-1 1) (0 0)); }\n"
+                  "    tank  { type wall; polygon ((0 0) (2 0) (4.4 1.2) (-1.2 1.2) (0 0)); "
+                  "sides (0 1 3); }\n);\n");
+    const std::string probes = "(1 0.05 0)\n            (1 0.5 0)\n            (1 0.9 0)";
+    sloped.replace("system/controlDict", probes,
+                   "(1 0.05 0)\n            (1 0.5 0)\n            (-0.3 0.5 0)\n"
+                   "            (2.8 0.5 0)");
+    sloped.append("system/controlDict", "endTime 5;\nwriteInterval 1;");
+    ASSERT_TRUE(sloped.runs({"blockParticles", "seepSphFoam"}));
+    CaseRun upright("tutorials/hydrostatic/tank", "uprightTank");
+    upright.append("system/blockParticlesDict", "dp 0.04;");
+    upright.append("system/controlDict", "endTime 5;\nwriteInterval 1;");
+    ASSERT_TRUE(upright.runs({"blockParticles", "seepSphFoam"}));
+
+    // The level each tank's water settles to: its lattice area N dp^2 under the level, 2 l for the
+    // upright tank 2 m wide, 2 l + l^2/2 + l^2 for the sloped one (the slopes add l^2/2 and l^2).
+    const double a = double(waterParticles(sloped)) * dp * dp, levelSloped = (-2.0 + std::sqrt(4.0 + 6.0 * a)) / 3.0;
+    const double levelUpright = double(waterParticles(upright)) * dp * dp / 2.0;
+    // Pressure above hydrostatic below that level, mean over the last 2 s (tankTest's first test).
+    const auto excess = [&](const CaseRun& c, double level, std::size_t column, double y) {
+        const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
+        return CaseRun::mean(p, column, 3.0, 5.0) - rho0 * g * (level - y);
+    };
+    // Tolerance: where the staircase of wall particles puts a slope's face is uncertain by dp/2
+    // across it, which moves the level by that times the slopes' length over the width at the
+    // level (sqrt 2 + sqrt 5 m over 5 m): rho0 g dp/2 (sqrt 2 + sqrt 5)/5 = 143 Pa. Measured on
+    // 2026-12-15: +63 Pa at the bottom, +48, +53 and +34 Pa at y = 0.5 (centre, 1:1, 2:1 slope)
+    // against the upright tank, which is itself +173 and +65 Pa above hydrostatic.
+    const double tolerance = rho0 * g * 0.5 * dp * (std::sqrt(2.0) + std::sqrt(5.0)) / 5.0;
+    const double bottom = excess(upright, levelUpright, 1, 0.05), middle = excess(upright, levelUpright, 2, 0.5);
+    EXPECT_NEAR(excess(sloped, levelSloped, 1, 0.05), bottom, tolerance) << "centre, y = 0.05";
+    EXPECT_NEAR(excess(sloped, levelSloped, 2, 0.5), middle, tolerance) << "centre, y = 0.5";
+    EXPECT_NEAR(excess(sloped, levelSloped, 3, 0.5), middle, tolerance) << "0.2 m from the 1:1 slope";
+    EXPECT_NEAR(excess(sloped, levelSloped, 4, 0.5), middle, tolerance) << "0.2 m from the 2:1 slope";
+
+    // at rest by the rectangular tank's measures
+    const auto U = readVectorField(sloped.dir() / "5/U");
+    const auto type = readLabelField(sloped.dir() / "5/type");
+    double vmax = 0.0, vmean = 0.0;
+    long n = 0;
+    for (std::size_t i = 0; i < U.size(); ++i)
+        if (type[i] == 0)
+        {
+            const double v = std::hypot(U[i][0], U[i][1]);
+            vmax = std::max(vmax, v);
+            vmean += v;
+            ++n;
+        }
+    vmean /= double(n);
+    EXPECT_LT(vmax, 0.05 * std::sqrt(g * 1.0));
+    EXPECT_LT(vmean, 0.01 * std::sqrt(g * 1.0));
+    EXPECT_TRUE(sloped.nothingLost());
+}

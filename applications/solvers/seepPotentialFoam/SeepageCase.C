@@ -27,6 +27,10 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
                               "outlet; this case has " +
                                   std::to_string(soil.size()) + " soil blocks");
     const SoilBlock& dam = soil.front();
+    if (!dam.region.isBox())
+        failIn(dam.name, "polygon",
+               "seepPotentialFoam's grid methods solve a rectangular soil block (a box); '" + dam.name +
+                   "' is a polygon");
     const OpenBoundary* inlet = nullptr;
     const OpenBoundary* outlet = nullptr;
     for (const OpenBoundary& o : pb.boundaries)

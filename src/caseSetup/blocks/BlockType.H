@@ -32,6 +32,7 @@ See also
 #include "Dictionary.H"
 #include "OpenBoundary.H"
 #include "ParticleTable.H"
+#include "Region.H"
 #include "RunTimeSelectionTable.H"
 
 #include <filesystem>
@@ -57,7 +58,8 @@ struct BlockBuild
     ParticleTable& table;
     long nextId = 0;
 
-    std::vector<Box2> soilBoxes, solidWalls; // soil and filled wall blocks: the dam (warnAboutCrest)
+    std::optional<Box2> domain;               // system/blockParticlesDict's domain, if it has one
+    std::vector<Box2> soilBounds, solidWalls; // bounds of the soil and filled wall blocks: the dam (warnAboutCrest)
     std::vector<OpenBoundary> open;
     std::vector<const Dictionary*> openDicts;
 

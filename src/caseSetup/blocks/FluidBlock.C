@@ -1,12 +1,14 @@
 /*---------------------------------------------------------------------------*\
 Description
-    `type fluid;` water on the dp lattice of a box, at rest in hydrostatic state below its free
-    surface `level` (default the box's top) with an initial velocity U, or, with
+    `type fluid;` water on the dp lattice of a box or a polygon (blocks/Region.H), at rest in
+    hydrostatic state below its free surface `level` (default the region's top) with an initial
+    velocity U, or, with
     `surface seepPotentialFoam;`, the water of the steady seepage solution in the box: below its
     free surface, with its pore pressure and Darcy velocity (run seepPotentialFoam first).
 
 Usage
     reservoir { type fluid; box (-7 0) (0 10); level 10; U (0 0); }
+    pond      { type fluid; polygon ((-20 0) (0 0) (20 10) (-20 10) (-20 0)); level 10; }
     dam       { type fluid; box (0 0) (5 10); surface seepPotentialFoam; }
 \*---------------------------------------------------------------------------*/
 #include "BlockType.H"
@@ -20,15 +22,17 @@ namespace seep {
 namespace {
 
 // The level of a fluid block is its free surface: the particles above it would start without pressure.
-void checkFluidLevel(const Dictionary& b, const Box2& box, double level, double dp)
+void checkFluidLevel(const Dictionary& b, const Region& region, double level, double dp)
 {
+    const Box2& box = region.bounds;
+    const std::string& shape = region.key; // box or polygon
     if (level < box.upper[1] - 0.5 * dp)
     {
         std::ostringstream m;
-        m << "level " << level << " lies " << (level < box.lower[1] ? "below the bottom" : "inside")
-          << " of the box (y from " << box.lower[1] << " to " << box.upper[1]
+        m << "level " << level << " lies " << (level < box.lower[1] ? "below the bottom" : "inside") << " of the "
+          << shape << " (y from " << box.lower[1] << " to " << box.upper[1]
           << "): the water above it would hang without pressure; the level is the free surface, at or above the "
-             "box's top (lower the box's top to the level)";
+          << shape << "'s top (lower the " << shape << "'s top to the level)";
         b.fail("level", m.str());
     }
 }
@@ -80,27 +84,29 @@ public:
 
     void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
     {
-        b.checkKeywords({"type", "box", "level", "U", "surface"});
+        b.checkKeywords({"type", "box", "polygon", "level", "U", "surface"});
         const double dp = build.dp;
-        const Box2 box = readBox(b);
-        requireMultiples(b, box, dp);
-        warnIfUnresolved(b, name, "its water", thinnest(box), dp, build.support);
+        const Region region = readRegion(b, dp, build.domain);
+        if (region.isBox()) requireMultiples(b, region.bounds, dp);
+        warnIfUnresolved(b, name, "its water", region, dp, build.support);
         if (b.found("surface"))
         {
-            addSteadySeepageWater(b, box, build);
+            if (!region.isBox())
+                b.fail("surface", "a block filled from the steady seepage solution (surface seepPotentialFoam) "
+                                  "takes a box over the soil block that seepPotentialFoam solved");
+            addSteadySeepageWater(b, region.bounds, build);
             return;
         }
-        const double level = b.getOrDefault<double>("level", box.upper[1]);
-        checkFluidLevel(b, box, level, dp);
+        const double level = b.getOrDefault<double>("level", region.bounds.upper[1]);
+        checkFluidLevel(b, region, level, dp);
         std::vector<double> u0{0.0, 0.0};
         if (b.found("U")) u0 = b.getNumbers("U", 2);
-        for (double y : lattice(box.lower[1], box.upper[1], dp))
-            for (double x : lattice(box.lower[0], box.upper[0], dp))
-            {
-                double p, rho;
-                hydrostatic(build.settings, level, y, p, rho);
-                build.add({x, y, 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(), 1.0, Kind::fluid);
-            }
+        for (const Point2& x : region.lattice(dp))
+        {
+            double p, rho;
+            hydrostatic(build.settings, level, x[1], p, rho);
+            build.add({x[0], x[1], 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(), 1.0, Kind::fluid);
+        }
     }
 };
 

@@ -1,11 +1,12 @@
 /*---------------------------------------------------------------------------*\
 Description
-    `type soil;` fixed soil particles on the dp lattice of a box, of a zone of
+    `type soil;` fixed soil particles on the dp lattice of a box or a polygon (blocks/Region.H), of a zone of
     constant/porousProperties (its porosity, partial density and drag law). Water may share its
     space (the pores), and so may a wall (a cut-off wall or sheet pile through the soil).
 
 Usage
-    dam { type soil; box (0 0) (5 10); zone dam; }
+    dam   { type soil; box (0 0) (5 10); zone dam; }
+    shell { type soil; polygon ((0 0) (20 0) (20 10) (0 0)); zone shell; }
 \*---------------------------------------------------------------------------*/
 #include "BlockType.H"
 
@@ -22,18 +23,17 @@ public:
 
     void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
     {
-        b.checkKeywords({"type", "box", "zone"});
+        b.checkKeywords({"type", "box", "polygon", "zone"});
         const double dp = build.dp;
-        const Box2 box = readBox(b);
-        requireMultiples(b, box, dp);
-        warnIfUnresolved(b, name, "the soil", thinnest(box), dp, build.support);
-        build.soilBoxes.push_back(box);
+        const Region region = readRegion(b, dp, build.domain);
+        if (region.isBox()) requireMultiples(b, region.bounds, dp);
+        warnIfUnresolved(b, name, "the soil", region, dp, build.support);
+        build.soilBounds.push_back(region.bounds);
         const SoilZone* zone = &soilZone(b, build.settings);
         const long zi = long(zone - build.settings.zones.data());
-        for (double y : lattice(box.lower[1], box.upper[1], dp))
-            for (double x : lattice(box.lower[0], box.upper[0], dp))
-                build.add({x, y, 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity, zone->partialDensity * dp * dp,
-                          zone->porosity, Kind::soil, zi);
+        for (const Point2& x : region.lattice(dp))
+            build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity, zone->partialDensity * dp * dp,
+                      zone->porosity, Kind::soil, zi);
     }
 };
 
