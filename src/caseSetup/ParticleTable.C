@@ -135,6 +135,7 @@ void writeSolverState(const fs::path& dir, const std::string& timeName, const So
       << "lost            " << s.counters.lost << ";\n"
       << "intoWalls       " << s.counters.intoWalls << ";\n"
       << "keptOutOfWalls  " << s.counters.keptOutOfWalls << ";\n";
+    if (s.counters.drained > 0) o << "drained         " << s.counters.drained << ";\n";
     writeFileAtomically(dir / "solverState", o.str());
 }
 
@@ -155,6 +156,7 @@ SolverState readSolverState(const fs::path& dir)
     s.counters.lost = d.get<long>("lost");
     s.counters.intoWalls = d.get<long>("intoWalls");
     s.counters.keptOutOfWalls = d.getOrDefault<long>("keptOutOfWalls", 0);
+    s.counters.drained = d.getOrDefault<long>("drained", 0);
     return s;
 }
 

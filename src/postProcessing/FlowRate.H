@@ -1,8 +1,11 @@
 /*---------------------------------------------------------------------------*\
 Description
-    `type flowRate;` discharge per unit width [m2/s] through the inlet and outlet planes, from the
-    particle volumes that crossed them since the previous write divided by the time between the
-    writes: postProcessing/<name>/<startTime>/flowRate.dat, columns `# Time inflow outflow`.
+    `type flowRate;` discharge per unit width [m2/s] through the inlet and outlet planes and into
+    the drains, from the particle volumes that crossed them since the previous write divided by
+    the time between the writes: postProcessing/<name>/<startTime>/flowRate.dat, columns
+    `# Time inflow outflow` (all inlets; all outlets and drains), then one column for each inlet,
+    outlet and drain by its block's name, in its direction of flow (into the domain at an inlet,
+    out of it at an outlet or a drain).
 
 Usage
     flowRate { type flowRate; writeInterval 1; }
@@ -12,6 +15,8 @@ Usage
 #include "FunctionObject.H"
 
 #include "TimeSeriesFile.H"
+
+#include <vector>
 
 namespace seep {
 
@@ -24,6 +29,7 @@ public:
 
 private:
     double lastTime_, lastIn_, lastOut_;
+    std::vector<double> lastThrough_; // of each condition of sys.conditions
     TimeSeriesFile out_;
 };
 

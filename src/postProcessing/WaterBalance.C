@@ -2,7 +2,7 @@
 Description
     `type waterBalance;` the water balance of the domain: the volume of water in it (the water
     particles' m/rho0, buffers excluded; per unit width in 2-D), the volumes that came in through
-    the inlets and went out through the outlets since the run started here, and what neither
+    the inlets and went out through the outlets and drains since the run started here, and what neither
     explains:
 
         imbalance = (V - V0) - (inflow - outflow)

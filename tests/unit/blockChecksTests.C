@@ -193,11 +193,11 @@ TEST(BlockChecks, ANewBlockTypeIsOneClassAndOneRegistration)
                       base);
               }).find("blocks 'water' (fluid, line 4) and 'post' (testPointWall) overlap"),
               std::string::npos);
-    EXPECT_NE(
-        errorOf([&] { generate("    post { type testPointWal; at (1 2); }\n" + base); })
-            .find("keyword 'type': unknown value 'testPointWal'; did you mean 'testPointWall'? (valid: fluid, inlet, "
-                  "outlet, soil, testPointWall, wall)"),
-        std::string::npos);
+    EXPECT_NE(errorOf([&] { generate("    post { type testPointWal; at (1 2); }\n" + base); })
+                  .find("keyword 'type': unknown value 'testPointWal'; did you mean 'testPointWall'? (valid: drain, "
+                        "fluid, inlet, "
+                        "outlet, soil, testPointWall, wall)"),
+              std::string::npos);
 }
 
 // Each buffer claims a band along x (its depth and two spacings on either side): two bands that

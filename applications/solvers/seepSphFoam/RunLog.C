@@ -59,7 +59,9 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
               << sys.wall.size() << "  soil " << sys.soil.size() << "\n"
               << "Buffers: particles released " << k.emitted << "  removed at the far end " << k.removed
               << "  left the domain " << k.lost << "  into walls " << k.intoWalls << "  kept out of walls "
-              << k.keptOutOfWalls << '\n'
+              << k.keptOutOfWalls;
+    if (k.drained > 0) std::cout << "  into drains " << k.drained;
+    std::cout << '\n'
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"
               << std::defaultfloat << std::setprecision(6);
@@ -88,7 +90,7 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
     const auto& k = sys.counters;
     std::cout << "End of run at Time = " << time << " after " << steps << " steps\n"
               << "Volume (per unit width) in through inlets " << k.volumeIn << " m2, out through outlets "
-              << k.volumeOut << " m2\n";
+              << (k.drained > 0 ? "and drains " : "") << k.volumeOut << " m2\n";
     const double wall = clockTime();
     if (steps_ > 0 && wall > 0.0)
     {

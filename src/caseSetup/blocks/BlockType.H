@@ -44,8 +44,9 @@ See also
 namespace seep {
 
 // What a block's particles are: water may share the soil's space (its pores), and so may a wall
-// (a cut-off wall); nothing else shares space.
-enum class BlockMaterial { water, soil, wall };
+// (a cut-off wall); nothing else shares space. A drain has no particles: it takes its space from
+// the soil and the water of other blocks (BlockBuild::drained).
+enum class BlockMaterial { water, soil, wall, drain };
 
 // What the blocks of one dictionary build together: the particle table, and what the checks
 // after the last block need (the dam's extent, the open boundaries and their dictionaries).
@@ -60,6 +61,7 @@ struct BlockBuild
 
     std::optional<Box2> domain;               // system/blockParticlesDict's domain, if it has one
     std::vector<Box2> soilBounds, solidWalls; // bounds of the soil and filled wall blocks: the dam (warnAboutCrest)
+    std::vector<Region> drains;               // read before any block is filled
     std::vector<OpenBoundary> open;
     std::vector<const Dictionary*> openDicts;
 
@@ -68,6 +70,13 @@ struct BlockBuild
              long zone = -1)
     {
         table.add(x, U, p, rho, mass, porosity, long(kind), nextId++, zone);
+    }
+    // Whether a lattice point lies in a drain, where neither soil nor water is filled.
+    bool drained(const Point2& x) const
+    {
+        for (const Region& d : drains)
+            if (d.contains(x[0], x[1])) return true;
+        return false;
     }
     // Mass of a water (or wall) particle: rho0 dp^2.
     double waterMass() const { return settings.constants.eos.rho0 * dp * dp; }

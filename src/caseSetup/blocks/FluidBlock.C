@@ -103,6 +103,7 @@ public:
         if (b.found("U")) u0 = b.getNumbers("U", 2);
         for (const Point2& x : region.lattice(dp))
         {
+            if (build.drained(x)) continue;
             double p, rho;
             hydrostatic(build.settings, level, x[1], p, rho);
             build.add({x[0], x[1], 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(), 1.0, Kind::fluid);

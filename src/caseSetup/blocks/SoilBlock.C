@@ -32,8 +32,9 @@ public:
         const SoilZone* zone = &soilZone(b, build.settings);
         const long zi = long(zone - build.settings.zones.data());
         for (const Point2& x : region.lattice(dp))
-            build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity, zone->partialDensity * dp * dp,
-                      zone->porosity, Kind::soil, zi);
+            if (!build.drained(x))
+                build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity, zone->partialDensity * dp * dp,
+                          zone->porosity, Kind::soil, zi);
     }
 };
 

@@ -44,6 +44,11 @@ public:
     virtual void imposeState(System<D>&, const RateEvaluator<D>& /*kernel*/) const {}
     virtual void exchange(System<D>&, std::vector<char>& /*remove*/) {}
     virtual void refill(System<D>&) {}
+    // Water that passed through the condition since this run started: m/rho0 [m2 per unit width
+    // in 2-D], counted in its direction of flow (into the domain at an inlet, out of it at an
+    // outlet or a drain); flowRate writes its rate. A condition without a flow of its own says 0.
+    virtual double volumeThrough() const { return 0.0; }
+    virtual bool countsInflow() const { return false; }
 };
 
 } // namespace seep

@@ -86,12 +86,13 @@ struct OpenBoundary
 struct BoundaryCounters
 {
     double volumeIn = 0.0;   // through inlet planes, positive into the domain
-    double volumeOut = 0.0;  // through outlet planes, positive out of the domain
+    double volumeOut = 0.0;  // through outlet planes and into drains, positive out of the domain
     long emitted = 0;        // buffer particles that became water
     long removed = 0;        // buffer particles that left the buffer's far end
     long lost = 0;           // water particles that left the domain box elsewhere
     long intoWalls = 0;      // water particles found inside a wall that could not be put back (removed)
     long keptOutOfWalls = 0; // water particles put back on a wall's face (WallContact.H)
+    long drained = 0;        // water particles that entered a drain (blocks/DrainBlock.C)
 };
 
 } // namespace seep

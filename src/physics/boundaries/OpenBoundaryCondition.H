@@ -48,6 +48,8 @@ public:
     explicit OpenBoundaryCondition(const OpenBoundary& b) : b_(b) {}
 
     const std::string& name() const override { return b_.name; }
+    double volumeThrough() const override { return through_; }
+    bool countsInflow() const override { return b_.kind == Kind::inlet; }
 
     // The level of a levelTable for the step that starts at `time`.
     void startStep(System<D>&, double time) override { b_.level = b_.levelAt(time); }
@@ -90,9 +92,9 @@ public:
         // volume counted positive in the flow direction: into the domain at inlets, out at outlets
         const auto count = [&](double volumeIntoDomain) {
             if (b.kind == Kind::inlet)
-                k.volumeIn += volumeIntoDomain;
+                k.volumeIn += volumeIntoDomain, through_ += volumeIntoDomain;
             else
-                k.volumeOut -= volumeIntoDomain;
+                k.volumeOut -= volumeIntoDomain, through_ -= volumeIntoDomain;
         };
         const std::size_t n = f.size();
         for (std::size_t i = 0; i < n; ++i)
@@ -165,6 +167,7 @@ public:
 
 private:
     OpenBoundary b_;
+    double through_ = 0.0; // volumeThrough()
 };
 
 } // namespace seep
