@@ -2,6 +2,7 @@
 
 #include "Interpolation.H"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -25,7 +26,8 @@ void header(std::ostream& out, const std::vector<Vec<2>>& points)
 } // namespace
 
 template<>
-Probes<2>::Probes(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a), p_(a.seriesDir / "p"), U_(a.seriesDir / "U")
+Probes<2>::Probes(const FunctionObjectArgs<2>& a)
+    : FunctionObject<2>(a), p_(a.seriesDir / "p"), U_(a.seriesDir / "U"), h_(a.seriesDir / "h")
 {
     const Dictionary& d = a.dict;
     d.checkKeywords({"type", "fields", "probeLocations", "writeInterval", "writeControl"});
@@ -36,9 +38,11 @@ Probes<2>::Probes(const FunctionObjectArgs<2>& a) : FunctionObject<2>(a), p_(a.s
             writeP_ = true;
         else if (t.text == "U")
             writeU_ = true;
+        else if (t.text == "h")
+            writeH_ = true;
         else
             throw InputError(t.where.file, t.where.line,
-                             "keyword 'fields': probes can sample p and U, not '" + t.text + "'");
+                             "keyword 'fields': probes can sample p, U and h, not '" + t.text + "'");
     }
     const auto locations = d.getVectorList("probeLocations", 3);
     for (const auto& v : locations) points_.push_back(Vec<2>(v[0], v[1]));
@@ -56,15 +60,19 @@ SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, probes, makeFunctionOb
 template<>
 void Probes<2>::write(double time, const System<2>& sys, const RateEvaluator<2>& kernel)
 {
-    std::ostringstream p, U;
+    std::ostringstream p, U, h;
     if (writeP_ && !p_.started()) header(p, points_);
     if (writeU_ && !U_.started()) header(U, points_);
+    if (writeH_ && !h_.started()) header(h, points_);
     p << std::left << std::setprecision(precision) << std::setw(width) << time;
     U << std::left << std::setprecision(precision) << std::setw(width) << time;
+    h << std::left << std::setprecision(precision) << std::setw(width) << time;
+    const double rho0g = sys.constants.eos.rho0 * sys.gravity();
     for (const Vec<2>& x : points_)
     {
         const PointSample<2> s = samplePoint(sys, kernel, x);
         if (writeP_) p << std::setw(width) << s.p;
+        if (writeH_) h << std::setw(width) << (s.wet() ? x[1] + s.p / rho0g : std::nan(""));
         if (writeU_)
         {
             std::ostringstream u;
@@ -76,6 +84,8 @@ void Probes<2>::write(double time, const System<2>& sys, const RateEvaluator<2>&
     U << '\n';
     if (writeP_) p_.append(p.str());
     if (writeU_) U_.append(U.str());
+    h << '\n';
+    if (writeH_) h_.append(h.str());
 }
 
 } // namespace seep

@@ -49,6 +49,11 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
         pm[i] = CaseRun::mean(p, std::size_t(i + 1), 2.0, 10.0);
         EXPECT_NEAR(pm[i], rho * g * hw * ys[i] / L, 0.03 * rho * g * (L + hw)) << "y = " << ys[i];
     }
+    // the total head probes sample, h = y + p/(rho g): (L + hw) y / L, to the same tolerance
+    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(CaseRun::mean(h, std::size_t(i + 1), 2.0, 10.0), (L + hw) * ys[i] / L, 0.03 * (L + hw))
+            << "y = " << ys[i];
     const double slope = (pm[2] - pm[0]) / (ys[2] - ys[0]);
     const double zero = ys[0] - pm[0] / slope;
     EXPECT_NEAR(zero, 0.0, 0.5 * dp);

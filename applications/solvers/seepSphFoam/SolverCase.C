@@ -1,5 +1,7 @@
 #include "SolverCase.H"
 
+#include <limits>
+
 #include "AtomicFile.H"
 #include "SystemBuilder.H"
 #include "TimeDirectories.H"
@@ -37,13 +39,20 @@ std::string startDirectory(const fs::path& caseDir, const RunControls& c)
                          "' with particles; run blockParticles first");
 }
 
-// What ParaView shows of the particles: the columns of a time directory less mass and zone.
-VtkPointData vtkPointDataOf(const ParticleColumns& c)
+// What ParaView shows of the particles: the columns of a time directory less mass and zone, and
+// the water's total head h = y + p/(rho0 g) (NaN on wall and soil particles: they hold no water).
+VtkPointData vtkPointDataOf(const ParticleColumns& c, const CaseSettings& settings)
 {
     VtkPointData d;
     d.size = c.size;
     d.points = c.position;
-    d.scalars = {{"p", c.p}, {"rho", c.rho}, {"porosity", c.porosity}};
+    const double rho0g = settings.constants.eos.rho0 * settings.g.norm();
+    const auto head = [c, rho0g](std::size_t i) {
+        const long t = c.type(i);
+        if (t == long(Kind::wall) || t == long(Kind::soil)) return std::numeric_limits<double>::quiet_NaN();
+        return c.position(i)[1] + c.p(i) / rho0g;
+    };
+    d.scalars = {{"p", c.p}, {"h", head}, {"rho", c.rho}, {"porosity", c.porosity}};
     d.vectors = {{"U", c.U}};
     d.labels = {{"type", c.type}, {"id", c.id}};
     return d;
@@ -111,7 +120,7 @@ void SolverCase::writeVtk()
 {
     if (!controls.writeVtk) return;
     if (!vtk_) vtk_.emplace(caseDir / "VTK", "particles", time);
-    vtk_->add(time, vtkPointDataOf(columnsOf(sys, {})));
+    vtk_->add(time, vtkPointDataOf(columnsOf(sys, {}), settings));
 }
 
 std::vector<std::string> SolverCase::zoneNames() const
@@ -128,7 +137,7 @@ std::filesystem::path SolverCase::writeDivergence()
     const auto write = [&](double t, const ParticleColumns& c, const char* frame) {
         const std::string name = timeName(t, controls.timePrecision);
         writeParticleFields(dir / name, name, c, controls.writePrecision);
-        writeVtp(dir / frame, vtkPointDataOf(c));
+        writeVtp(dir / frame, vtkPointDataOf(c, settings));
     };
     if (step > startStep_) // a step of this run led here: its start is the last good state
         write(time - lastDeltaT, stepStartColumnsOf(sys, zoneNames()), "lastGood.vtp");
