@@ -21,19 +21,19 @@ PhysicalConstants readTransportProperties(const Dictionary& d)
 {
     d.checkKeywords({"rho0", "mu", "c0", "B", "gamma"});
     PhysicalConstants c;
-    c.eos.rho0 = d.getOrDefault<double>("rho0", 1000.0);
+    c.eos.rho0 = d.getQuantityOrDefault("rho0", Dimension::density, 1000.0);
     if (!(c.eos.rho0 > 0.0)) d.fail("rho0", "rho0 must be positive");
-    c.mu = d.getOrDefault<double>("mu", 1.0e-3);
+    c.mu = d.getQuantityOrDefault("mu", Dimension::dynamicViscosity, 1.0e-3);
     if (c.mu < 0.0) d.fail("mu", "mu must not be negative");
-    c.eos.gamma = d.getOrDefault<double>("gamma", 7.0);
+    c.eos.gamma = d.getQuantityOrDefault("gamma", Dimension::dimensionless, 7.0);
     if (!(c.eos.gamma >= 1.0)) d.fail("gamma", "gamma must be at least 1");
     if (d.found("c0") == d.found("B"))
         d.fail(d.found("c0") ? "B" : "c0", "give exactly one of c0 (speed of sound, m/s) or B (Pa)");
     if (d.found("c0"))
-        c.eos.c0 = d.get<double>("c0");
+        c.eos.c0 = d.getQuantity("c0", Dimension::velocity);
     else
     {
-        const double B = d.get<double>("B");
+        const double B = d.getQuantity("B", Dimension::pressure);
         if (!(B > 0.0)) d.fail("B", "B must be positive");
         c.eos.c0 = std::sqrt(B * c.eos.gamma / c.eos.rho0);
     }
@@ -64,7 +64,7 @@ Eigen::Vector3d readGravity(const Dictionary& d)
         if (!ok)
             d.fail("dimensions", "g is an acceleration: dimensions [0 1 -2 0 0 0 0]; " + d.foundText("dimensions"));
     }
-    const auto v = d.getNumbers("value", 3);
+    const auto v = d.getVectorQuantity("value", 3, Dimension::acceleration);
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
@@ -141,15 +141,15 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
         double rhoIntrinsic = 2650.0;
         if (densities)
         {
-            s.partialDensity = z.get<double>("rhoPartial");
-            rhoIntrinsic = z.get<double>("rhoIntrinsic");
+            s.partialDensity = z.getQuantity("rhoPartial", Dimension::density);
+            rhoIntrinsic = z.getQuantity("rhoIntrinsic", Dimension::density);
             if (!(rhoIntrinsic > 0.0)) z.fail("rhoIntrinsic", "rhoIntrinsic must be positive");
             s.porosity = 1.0 - s.partialDensity / rhoIntrinsic;
             if (!(s.partialDensity > 0.0)) z.fail("rhoPartial", "rhoPartial must be positive");
         }
         else
         {
-            s.porosity = z.get<double>("porosity");
+            s.porosity = z.getQuantity("porosity", Dimension::dimensionless);
             s.partialDensity = (1.0 - s.porosity) * rhoIntrinsic;
         }
         if (!(s.porosity > 0.0 && s.porosity < 1.0))
@@ -164,18 +164,18 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
                    "give exactly one of D50 (m), k (intrinsic permeability, m2) or K (hydraulic conductivity, m/s)");
         if (z.found("D50"))
         {
-            const double d50 = z.get<double>("D50");
+            const double d50 = z.getQuantity("D50", Dimension::length);
             if (!(d50 > 0.0)) z.fail("D50", "D50 must be positive");
             s.permeability = kozenyCarman(s.porosity, d50);
         }
         else if (z.found("k"))
         {
-            s.permeability = z.get<double>("k");
+            s.permeability = z.getQuantity("k", Dimension::permeability);
             if (!(s.permeability > 0.0)) z.fail("k", "k must be positive");
         }
         else
         {
-            const double K = z.get<double>("K");
+            const double K = z.getQuantity("K", Dimension::hydraulicConductivity);
             if (!(K > 0.0)) z.fail("K", "K must be positive");
             if (!(c.mu > 0.0)) z.fail("K", "K needs a positive viscosity mu in transportProperties");
             s.permeability = K * c.mu / (c.eos.rho0 * g); // K = k rho g / mu

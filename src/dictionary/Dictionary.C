@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -121,7 +123,12 @@ std::string shown(const std::vector<Token>& tokens, std::size_t begin = 0, std::
     std::string text;
     for (std::size_t i = begin; i < end; ++i)
     {
-        if (i > begin && !isPunct(&tokens[i - 1], '(') && !isPunct(&tokens[i], ')')) text += ' ';
+        if (i > begin) // `(1 2)`, `1 [m/s]`
+        {
+            const bool afterOpening = isPunct(&tokens[i - 1], '(') || isPunct(&tokens[i - 1], '[');
+            const bool beforeClosing = isPunct(&tokens[i], ')') || isPunct(&tokens[i], ']');
+            if (!afterOpening && !beforeClosing) text += ' ';
+        }
         text += shown(tokens[i]);
     }
     constexpr std::size_t maxLength = 60;
@@ -294,13 +301,14 @@ private:
         throw InputError(file_, startLine, "unterminated string: '\"' without closing '\"'");
     }
 
-    // Also `$macro` and `#directive`: the first character may be '$' or '#'.
+    // Also `$macro` and `#directive`: the first character may be '$' or '#'. A '/' after the first
+    // character belongs to the word unless it starts a comment, for units: `m/s`, `kg/m3`.
     Token readWord()
     {
         const std::size_t start = pos_;
         const int line = line_;
         advance();
-        while (!atEnd() && isWordChar(at())) advance();
+        while (!atEnd() && (isWordChar(at()) || (at() == '/' && at(1) != '/' && at(1) != '*'))) advance();
         std::string text = text_.substr(start, pos_ - start);
         const Token::Type type = isNumber(text) ? Token::Type::number : Token::Type::word;
         return Token{type, std::move(text), {file_, line}, {}};
@@ -936,6 +944,26 @@ std::size_t groupEnd(const std::vector<Token>& tokens, std::size_t begin)
     return tokens.size();
 }
 
+// `1 [m]`, `[0 1 0 0 0 0 0] 1`, `(1 2) [m]`: a unit or a dimension set beside a value.
+bool hasUnit(const std::vector<Token>& tokens)
+{
+    if (tokens.empty()) return false;
+    if (isPunct(&tokens[0], '[')) return true;
+    const std::size_t after = groupEnd(tokens, 0);
+    return after < tokens.size() && isPunct(&tokens[after], '[');
+}
+
+// For reads that take the bare SI number only.
+void refuseUnit(const Dictionary& dict, const std::string& keyword, const std::string& expected)
+{
+    const Entry& entry = dict.entry(keyword);
+    if (!entry.isDict() && hasUnit(entry.tokens))
+    {
+        throw InputError(entry.where.file, entry.where.line,
+                         "keyword '" + keyword + "' takes no unit: expected " + expected + ", " + foundValue(entry));
+    }
+}
+
 // The numbers of `( n n ... )` when that is exactly tokens[begin, end).
 std::optional<std::vector<double>> numbersIn(const std::vector<Token>& tokens, std::size_t begin, std::size_t end)
 {
@@ -982,6 +1010,7 @@ std::string componentCount(std::size_t n) { return std::to_string(n) + (n == 1 ?
 template<class T>
 T Dictionary::get(const std::string& keyword) const
 {
+    refuseUnit(*this, keyword, Value<T>::expected);
     const Token& token = singleToken(*this, keyword, Value<T>::expected);
     bool outOfRange = false;
     if (std::optional<T> value = Value<T>::from(token, outOfRange)) return *value;
@@ -1010,6 +1039,7 @@ std::vector<double> Dictionary::getNumbers(const std::string& keyword, std::size
 {
     const std::string expected = "a vector of " + componentCount(n) + " " + vectorPattern(n);
     const Entry& entry = primitiveEntry(*this, keyword, expected);
+    refuseUnit(*this, keyword, expected);
     const std::optional<std::vector<double>> numbers = numbersIn(entry.tokens, 0, entry.tokens.size());
     if (!numbers || numbers->size() != n) fail(keyword, "expected " + expected + ", " + foundValue(entry));
     return *numbers;
@@ -1053,6 +1083,296 @@ std::vector<std::vector<double>> Dictionary::getVectorList(const std::string& ke
     checkSize(*this, keyword, declared, vectors.size());
     return vectors;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Physical quantities
+
+namespace {
+
+// SI value = (the number as written, its decimal exponent raised by decimalShift) * multiply / divide:
+// a power of ten moves the exponent of the text, so `1e-3 [cm/s]` reads as the double `1e-5` does.
+struct Unit
+{
+    const char* name;
+    Dimension dimension;
+    int decimalShift = 0;
+    double multiply = 1.0;
+    double divide = 1.0;
+};
+
+constexpr double foot = 0.3048; // the international foot and inch, exact by definition
+constexpr double inch = 0.0254;
+constexpr double minute = 60.0;
+constexpr double hour = 3600.0;
+constexpr double day = 86400.0;
+constexpr double year = 365.25 * day; // the Julian year, 31557600 s
+constexpr double darcy = 9.869233e-13;
+constexpr double millidarcy = 9.869233e-16;
+
+// In the order messages and the README list them, SI first.
+const std::vector<Unit>& unitTable()
+{
+    using D = Dimension;
+    static const std::vector<Unit> table{
+        {"m", D::length},
+        {"cm", D::length, -2},
+        {"mm", D::length, -3},
+        {"km", D::length, 3},
+        {"ft", D::length, 0, foot},
+        {"in", D::length, 0, inch},
+        {"m/s", D::velocity},
+        {"cm/s", D::velocity, -2},
+        {"mm/s", D::velocity, -3},
+        {"m/min", D::velocity, 0, 1.0, minute},
+        {"m/h", D::velocity, 0, 1.0, hour},
+        {"m/day", D::velocity, 0, 1.0, day},
+        {"m/d", D::velocity, 0, 1.0, day},
+        {"ft/s", D::velocity, 0, foot},
+        {"ft/day", D::velocity, 0, foot, day},
+        {"ft/d", D::velocity, 0, foot, day},
+        {"m2", D::area},
+        {"cm2", D::area, -4},
+        {"mm2", D::area, -6},
+        {"darcy", D::area, 0, darcy},
+        {"mD", D::area, 0, millidarcy},
+        {"kg/m3", D::density},
+        {"g/cm3", D::density, 3},
+        {"t/m3", D::density, 3},
+        {"Pa", D::pressure},
+        {"kPa", D::pressure, 3},
+        {"MPa", D::pressure, 6},
+        {"GPa", D::pressure, 9},
+        {"bar", D::pressure, 5},
+        {"Pa.s", D::dynamicViscosity},
+        {"mPa.s", D::dynamicViscosity, -3},
+        {"cP", D::dynamicViscosity, -3},
+        {"s", D::time},
+        {"min", D::time, 0, minute},
+        {"h", D::time, 0, hour},
+        {"day", D::time, 0, day},
+        {"d", D::time, 0, day},
+        {"year", D::time, 0, year},
+        {"m/s2", D::acceleration},
+        {"cm/s2", D::acceleration, -2},
+        {"ft/s2", D::acceleration, 0, foot},
+    };
+    return table;
+}
+
+const Unit* findUnit(const std::string& name)
+{
+    for (const Unit& unit : unitTable())
+        if (name == unit.name) return &unit;
+    return nullptr;
+}
+
+// What a unit or a dimension set found in place of another is called: "a length".
+const char* plainName(const std::array<int, 7>& exponents)
+{
+    using D = Dimension;
+    for (const Dimension& d : {D::dimensionless, D::length, D::area, D::velocity, D::time, D::acceleration, D::density,
+                               D::pressure, D::dynamicViscosity})
+        if (d.exponents == exponents) return d.name;
+    return nullptr;
+}
+
+std::string listed(const std::vector<std::string>& words)
+{
+    std::string text;
+    for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+    return text;
+}
+
+std::string exponentsText(const std::array<int, 7>& exponents)
+{
+    std::string text;
+    for (const int e : exponents) text += (text.empty() ? "[" : " ") + std::to_string(e);
+    return text + "]";
+}
+
+// `number` (the text of a number token) in SI units, or nullopt when that is out of range.
+std::optional<double> inSI(const std::string& number, const Unit* unit)
+{
+    std::string text = number;
+    if (unit && unit->decimalShift != 0)
+    {
+        const std::size_t e = std::min(text.find_first_of("eE"), text.size());
+        std::string digits = e < text.size() ? text.substr(e + 1) : "0";
+        if (digits[0] == '+') digits.erase(0, 1);
+        long exponent = 0;
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+        if (error != std::errc() || end != digits.data() + digits.size() || std::abs(exponent) > 100000)
+            return std::nullopt; // beyond any double's exponent, whatever the mantissa
+        text = text.substr(0, e) + "e" + std::to_string(exponent + unit->decimalShift);
+    }
+    bool outOfRange = false;
+    std::optional<double> value = toNumber<double>(text, outOfRange);
+    if (!value) return std::nullopt;
+    if (unit) *value = *value * unit->multiply / unit->divide;
+    if (!std::isfinite(*value)) return std::nullopt;
+    return value;
+}
+
+// An entry `value`, `value [unit]` or `[dimension set] value` in SI units: one number for n == 0,
+// else the n of a vector `(x y z)`.
+std::vector<double> readQuantity(const Dictionary& dict, const std::string& keyword, std::size_t n, const Dimension& d)
+{
+    const Entry& entry = dict.entry(keyword);
+    const std::vector<Token>& tokens = entry.tokens;
+    const auto isBracket = [](const Token& t) { return isPunct(&t, '[') || isPunct(&t, ']'); };
+    if (entry.isDict() || std::none_of(tokens.begin(), tokens.end(), isBracket))
+        return n == 0 ? std::vector<double>{dict.get<double>(keyword)} : dict.getNumbers(keyword, n);
+
+    const std::string found = foundValue(entry);
+    int depth = 0;
+    for (const Token& t : tokens)
+    {
+        if (isPunct(&t, '[')) ++depth;
+        if (isPunct(&t, ']') && --depth < 0) dict.fail(keyword, "unexpected ']' (no matching '['), " + found);
+    }
+    if (depth > 0) dict.fail(keyword, "unclosed '[' (missing ']'), " + found);
+
+    // [setBegin, setEnd): the exponents of a leading dimension set; [begin, end): the value
+    std::size_t setBegin = 0, setEnd = 0, begin = 0;
+    if (isPunct(&tokens[0], '['))
+    {
+        setBegin = 1;
+        // the next bracket (balanced: there is one; a `[` nested here makes the value malformed)
+        setEnd = static_cast<std::size_t>(std::find_if(tokens.begin() + 1, tokens.end(), isBracket) - tokens.begin());
+        begin = setEnd + 1;
+    }
+    const std::size_t end = begin < tokens.size() ? groupEnd(tokens, begin) : begin;
+    const Token* unit = nullptr;
+    std::size_t last = end; // one past the unit's `]`, if any
+    if (end + 3 == tokens.size() && isPunct(&tokens[end], '[') && tokens[end + 1].type == Token::Type::word &&
+        isPunct(&tokens[end + 2], ']'))
+    {
+        unit = &tokens[end + 1];
+        last = tokens.size();
+    }
+    const auto isNumberToken = [](const Token& t) { return t.type == Token::Type::number; };
+    const bool value = n == 0 ? end == begin + 1 && isNumberToken(tokens[begin])
+                              : end == begin + n + 2 && isPunct(&tokens[begin], '(') &&
+                                    std::all_of(tokens.begin() + begin + 1, tokens.begin() + end - 1, isNumberToken);
+    const bool setIsAUnit = setEnd == 2 && tokens[1].type == Token::Type::word;
+    if (setIsAUnit && value && last == tokens.size() && !unit)
+    {
+        dict.fail(keyword, "the unit goes after the value: '" + shown(tokens, begin, end) + " [" + tokens[1].text +
+                               "]', " + found);
+    }
+    const std::string pattern = n == 0 ? "value" : vectorPattern(n);
+    if (!value || last != tokens.size() || (setEnd > 0 && unit))
+    {
+        dict.fail(keyword, "expected '" + pattern + "', '" + pattern + " [unit]' or '[dimension set] " + pattern +
+                               "', " + found);
+    }
+
+    if (setEnd > 0)
+    {
+        std::vector<double> exponents;
+        for (std::size_t i = setBegin; i < setEnd; ++i)
+        {
+            bool outOfRange = false;
+            const std::optional<double> e =
+                tokens[i].type == Token::Type::number ? toNumber<double>(tokens[i].text, outOfRange) : std::nullopt;
+            if (!e && !outOfRange)
+            {
+                exponents.clear();
+                break;
+            }
+            exponents.push_back(e ? *e : HUGE_VAL);
+        }
+        const std::string written = "[" + shown(tokens, setBegin, setEnd) + "]";
+        if (exponents.size() != 7 && exponents.size() != 5)
+        {
+            dict.fail(keyword,
+                      "a dimension set holds the 7 (or 5) exponents of kg m s K mol A cd, found '" + written + "'");
+        }
+        std::array<int, 7> integers{};
+        bool same = true, integral = true;
+        for (std::size_t k = 0; k < 7; ++k)
+        {
+            const double e = k < exponents.size() ? exponents[k] : 0.0;
+            same = same && e == d.exponents[k];
+            integral = integral && std::abs(e) < 100 && e == std::round(e);
+            if (integral) integers[k] = static_cast<int>(e);
+        }
+        if (!same)
+        {
+            const char* name = integral ? plainName(integers) : nullptr;
+            dict.fail(keyword, keyword + " is " + d.name + ": dimensions " + exponentsText(d.exponents) +
+                                   "; the dimension set " + written +
+                                   (name ? std::string(" is ") + name : std::string(" differs")));
+        }
+    }
+
+    const Unit* known = unit ? findUnit(unit->text) : nullptr;
+    if (unit)
+    {
+        const std::vector<std::string> valid = unitNames(d);
+        const std::string bracketed = "[" + unit->text + "]";
+        if (!known && valid.empty())
+            dict.fail(keyword,
+                      "unknown unit " + bracketed + "; " + keyword + " is dimensionless: write the number alone");
+        if (!known)
+        {
+            // the same but for case (`md` for mD, `KPA` for kPa), else the nearest of fewer edits than letters
+            const auto lower = [](std::string word) {
+                for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                return word;
+            };
+            const auto sameButCase = std::find_if(valid.begin(), valid.end(),
+                                                  [&](const std::string& v) { return lower(v) == lower(unit->text); });
+            const std::string nearest =
+                sameButCase != valid.end() ? *sameButCase
+                                           : nearestWord(unit->text, std::set<std::string>(valid.begin(), valid.end()));
+            const bool near = !nearest.empty() && editDistance(nearest, unit->text) < unit->text.size();
+            dict.fail(keyword, "unknown unit " + bracketed + (near ? "; did you mean '" + nearest + "'?" : "") +
+                                   " (units of " + d.name + ": " + listed(valid) + ")");
+        }
+        if (known->dimension != d)
+        {
+            dict.fail(keyword, keyword + " is " + d.name + ": " + bracketed + " is " + known->dimension.name + "; " +
+                                   (valid.empty() ? "write the number alone" : "use " + listed(valid)));
+        }
+    }
+
+    std::vector<double> numbers;
+    for (std::size_t i = n == 0 ? begin : begin + 1; i < (n == 0 ? end : end - 1); ++i)
+    {
+        const std::optional<double> number = inSI(tokens[i].text, known);
+        if (!number) dict.fail(keyword, "out of range for a number, " + found);
+        numbers.push_back(*number);
+    }
+    return numbers;
+}
+
+} // namespace
+
+std::vector<std::string> unitNames(const Dimension& d)
+{
+    std::vector<std::string> names;
+    for (const Unit& unit : unitTable())
+        if (unit.dimension == d) names.emplace_back(unit.name);
+    return names;
+}
+
+double Dictionary::getQuantity(const std::string& keyword, const Dimension& d) const
+{
+    return readQuantity(*this, keyword, 0, d).front();
+}
+
+double Dictionary::getQuantityOrDefault(const std::string& keyword, const Dimension& d, double deflt) const
+{
+    return found(keyword) ? getQuantity(keyword, d) : deflt;
+}
+
+std::vector<double> Dictionary::getVectorQuantity(const std::string& keyword, std::size_t n, const Dimension& d) const
+{
+    return readQuantity(*this, keyword, n, d);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 std::vector<std::pair<std::string, Dictionary>> Dictionary::getDictList(const std::string& keyword) const
 {

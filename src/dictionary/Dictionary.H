@@ -3,11 +3,14 @@ Description
     OpenFOAM-syntax dictionaries: `key value;`, sub-dictionaries `{ }`, lists `( )`,
     vectors `(x y z)`, comments, `#include "file"`, `$macro` and scoped `$sub.key` / `$:a.b`.
     Every entry remembers the file and line it came from so that each error can name them.
+    Physical quantities may carry a unit, `K 1e-3 [cm/s];`, or OpenFOAM's dimension set before the
+    value, `nu [0 2 -1 0 0 0 0] 1e-06;` (getQuantity); a bare number is in SI units.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include <Eigen/Core>
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -53,6 +56,47 @@ struct Token
 
 class Dictionary;
 
+// The physical dimension of a quantity: the exponents of OpenFOAM's base units kg m s K mol A cd,
+// and the name messages call it by ("K is a velocity (hydraulic conductivity): ..."). Two
+// dimensions are equal when their exponents are; the names only differ in what a message says.
+struct Dimension
+{
+    std::array<int, 7> exponents{};
+    const char* name = "dimensionless";
+
+    bool operator==(const Dimension& other) const { return exponents == other.exponents; }
+    bool operator!=(const Dimension& other) const { return !(*this == other); }
+
+    static const Dimension dimensionless;
+    static const Dimension length;
+    static const Dimension area;
+    static const Dimension permeability; // intrinsic permeability k: an area
+    static const Dimension velocity;
+    static const Dimension hydraulicConductivity; // K: a velocity
+    static const Dimension time;
+    static const Dimension acceleration;
+    static const Dimension density;
+    static const Dimension pressure;
+    static const Dimension dynamicViscosity;
+};
+
+inline constexpr Dimension Dimension::dimensionless{{0, 0, 0, 0, 0, 0, 0}, "dimensionless"};
+inline constexpr Dimension Dimension::length{{0, 1, 0, 0, 0, 0, 0}, "a length"};
+inline constexpr Dimension Dimension::area{{0, 2, 0, 0, 0, 0, 0}, "an area"};
+inline constexpr Dimension Dimension::permeability{{0, 2, 0, 0, 0, 0, 0}, "an area (intrinsic permeability)"};
+inline constexpr Dimension Dimension::velocity{{0, 1, -1, 0, 0, 0, 0}, "a velocity"};
+inline constexpr Dimension Dimension::hydraulicConductivity{{0, 1, -1, 0, 0, 0, 0},
+                                                            "a velocity (hydraulic conductivity)"};
+inline constexpr Dimension Dimension::time{{0, 0, 1, 0, 0, 0, 0}, "a time"};
+inline constexpr Dimension Dimension::acceleration{{0, 1, -2, 0, 0, 0, 0}, "an acceleration"};
+inline constexpr Dimension Dimension::density{{1, -3, 0, 0, 0, 0, 0}, "a density"};
+inline constexpr Dimension Dimension::pressure{{1, -1, -2, 0, 0, 0, 0}, "a pressure"};
+inline constexpr Dimension Dimension::dynamicViscosity{{1, -1, -1, 0, 0, 0, 0}, "a dynamic viscosity"};
+
+// The units a quantity of dimension `d` may be written in (`value [unit]`), in the order messages
+// and the README list them; empty for a dimensionless one.
+std::vector<std::string> unitNames(const Dimension& d);
+
 // A value: either a sub-dictionary or a sequence of tokens (a primitive entry, which may be a list).
 class Entry
 {
@@ -96,11 +140,25 @@ public:
 
     // Typed reads of a single-valued entry `key value;`. Errors (missing, wrong type, extra tokens)
     // name file, line and keyword. Supported T: double, int, long, bool (true/false on/off yes/no),
-    // std::string (a word or a quoted string).
+    // std::string (a word or a quoted string). A unit or dimension set (`key 1 [m];`) is an error:
+    // "keyword 'key' takes no unit" (read physical quantities with getQuantity).
     template<class T>
     T get(const std::string& keyword) const;
     template<class T>
     T getOrDefault(const std::string& keyword, const T& deflt) const;
+
+    // A physical quantity of dimension `d`, in SI units: `key 1e-5;` (SI), `key 1e-3 [cm/s];` (a
+    // unit of that dimension, unitNames(d)) or `key [0 1 -1 0 0 0 0] 1e-5;` (OpenFOAM's dimension
+    // set, 7 or the older 5 exponents of kg m s K mol A cd, which must be d's; the value is SI).
+    // A unit that is a power of ten of the SI one shifts the number's decimal exponent, so
+    // `1e-3 [cm/s]` is the same double as `1e-5`; any other factor is one rounded multiplication or
+    // division (`1 [m/day]` is 1.0 / 86400). Errors name file, line and keyword: an unknown unit
+    // (the nearest of that dimension suggested, its units listed), a unit or a dimension set of
+    // another dimension, unbalanced or misplaced brackets; a bare value reads as get<double>.
+    double getQuantity(const std::string& keyword, const Dimension& d) const;
+    double getQuantityOrDefault(const std::string& keyword, const Dimension& d, double deflt) const;
+    // The same for a vector, `key (x y z) [unit];` or `key [dimension set] (x y z);`: n numbers.
+    std::vector<double> getVectorQuantity(const std::string& keyword, std::size_t n, const Dimension& d) const;
 
     // `key (x y z);` or `key (x y);` -> a vector of exactly n numbers (n = 2 or 3).
     std::vector<double> getNumbers(const std::string& keyword, std::size_t n) const;

@@ -1,5 +1,5 @@
 // Errors of the run controls and schemes added with the Verlet scheme and stopAt steadyState:
-// each names the file, the line and the keyword.
+// each names the file, the line and the keyword. Physical values in units (`K 1e-3 [cm/s];`).
 #include "CaseSettings.H"
 #include "RunControls.H"
 
@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 using namespace seep;
 
@@ -22,6 +24,20 @@ RunControls controls(const std::string& text)
 }
 
 SchemeSettings schemes(const std::string& text) { return readSchemes(Dictionary::parse(text, "system/sphSchemes")); }
+
+// The one zone `dam` of a porousProperties whose entries, from line 6, are `entries`.
+SoilZone zone(const std::string& entries, const std::string& law = "Darcy")
+{
+    const std::string text = "zones\n{\n    dam\n    {\n        dragLaw " + law + ";\n" + entries + "    }\n}\n";
+    return readPorousProperties(Dictionary::parse(text, "constant/porousProperties"), PhysicalConstants{}, 9.81).at(0);
+}
+
+PhysicalConstants transport(const std::string& text)
+{
+    return readTransportProperties(Dictionary::parse(text, "constant/transportProperties"));
+}
+
+const std::string velocityUnits = "m/s, cm/s, mm/s, m/min, m/h, m/day, m/d, ft/s, ft/day, ft/d";
 
 } // namespace
 
@@ -84,6 +100,105 @@ TEST(CaseSettings, GravityDimensions)
     EXPECT_DOUBLE_EQ(g("[0 1 -2.0 0 0]")[1], -9.81);
     EXPECT_EQ(errorOf([&] { g("[0 1 -1 0 0 0 0]"); }),
               "constant/g:1: keyword 'dimensions': g is an acceleration: dimensions [0 1 -2 0 0 0 0]; found "
-              "'[ 0 1 -1 0 0 0 0 ]'");
+              "'[0 1 -1 0 0 0 0]'");
     EXPECT_NE(errorOf([&] { g("[0 1 -2 0 0 0 1e400]"); }).find("g is an acceleration"), std::string::npos);
+}
+
+// A zone's values in units read as the SI numbers they stand for: bit for bit where the unit is a
+// power of ten of the SI one (the decimal exponent moves), to rounding otherwise.
+TEST(CaseSettings, ZoneValuesInUnits)
+{
+    const SoilZone si = zone("K 1e-5;\nporosity 0.5;\n");
+    for (const std::string K : {"1e-3 [cm/s]", "1e-2 [mm/s]", "[0 1 -1 0 0 0 0] 1e-5", "[0 1 -1 0 0] 1e-5"})
+    {
+        const SoilZone z = zone("K " + K + ";\nporosity 0.5;\n");
+        EXPECT_EQ(z.permeability, si.permeability) << K;
+        EXPECT_EQ(z.drag.linear, si.drag.linear) << K;
+    }
+    EXPECT_DOUBLE_EQ(zone("K 0.864 [m/day];\nporosity 0.5;\n").permeability, si.permeability);
+    EXPECT_EQ(zone("K 0.864 [m/day];\nporosity 0.5;\n").permeability, 0.864 / 86400 * 1e-3 / (1000 * 9.81));
+    EXPECT_EQ(zone("k 1 [darcy];\nporosity 0.4;\n").permeability, 9.869233e-13);
+    EXPECT_EQ(zone("k 250 [mD];\nporosity 0.4;\n").permeability, 250 * 9.869233e-16);
+    EXPECT_EQ(zone("k 1e-7 [cm2];\nporosity 0.4;\n").permeability, zone("k 1e-11;\nporosity 0.4;\n").permeability);
+    EXPECT_EQ(zone("D50 10 [mm];\nporosity 0.4;\n", "Ergun").drag.quadratic,
+              zone("D50 0.01;\nporosity 0.4;\n", "Ergun").drag.quadratic);
+    const SoilZone densities = zone("K 1e-5;\nrhoPartial 1.35 [g/cm3];\nrhoIntrinsic 2.7 [t/m3];\n");
+    EXPECT_EQ(densities.partialDensity, 1350.0);
+    EXPECT_EQ(densities.porosity, 0.5);
+    EXPECT_EQ(zone("K 1e-5;\nporosity [0 0 0 0 0 0 0] 0.35;\n").porosity, 0.35);
+}
+
+TEST(CaseSettings, ZoneUnitErrors)
+{
+    EXPECT_EQ(errorOf([] { zone("K 1e-5 [m];\nporosity 0.5;\n"); }),
+              "constant/porousProperties:6: keyword 'K': K is a velocity (hydraulic conductivity): [m] is a length; "
+              "use " +
+                  velocityUnits);
+    EXPECT_EQ(errorOf([] { zone("porosity 0.5;\nk 1 [darcys];\n"); }),
+              "constant/porousProperties:7: keyword 'k': unknown unit [darcys]; did you mean 'darcy'? (units of an "
+              "area (intrinsic permeability): m2, cm2, mm2, darcy, mD)");
+    EXPECT_EQ(errorOf([] { zone("porosity 0.5;\nD50 1 [mm2];\n"); }),
+              "constant/porousProperties:7: keyword 'D50': D50 is a length: [mm2] is an area; use m, cm, mm, km, ft, "
+              "in");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5 [-];\n"); }),
+              "constant/porousProperties:7: keyword 'porosity': unknown unit [-]; porosity is dimensionless: write "
+              "the number alone");
+    EXPECT_EQ(zone("K 1e-5;\nrhoPartial 1350 [kg/m3];\nrhoIntrinsic [1 -3 0 0 0 0 0] 2700;\n").porosity, 0.5);
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nrhoPartial 1350 [kg/m3];\nrhoIntrinsic [1 3 0 0 0 0 0] 2700;\n"); }),
+              "constant/porousProperties:8: keyword 'rhoIntrinsic': rhoIntrinsic is a density: dimensions "
+              "[1 -3 0 0 0 0 0]; the dimension set [1 3 0 0 0 0 0] differs");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5 [m/s;\nporosity 0.5;\n"); }),
+              "constant/porousProperties:6: keyword 'K': unclosed '[' (missing ']'), found '1e-5 [m/s'");
+    // a bare value's messages are those of before
+    EXPECT_EQ(errorOf([] { zone("K notAValue;\nporosity 0.5;\n"); }),
+              "constant/porousProperties:6: keyword 'K': expected a number, found 'notAValue'");
+}
+
+TEST(CaseSettings, TransportPropertiesInUnits)
+{
+    const PhysicalConstants si = transport("rho0 1000;\nmu 1e-3;\nc0 20;\ngamma 7;\n");
+    for (const std::string text : {"rho0 1 [g/cm3];\nmu 1 [cP];\nc0 2000 [cm/s];\ngamma [0 0 0 0 0 0 0] 7;\n",
+                                   "rho0 [1 -3 0 0 0 0 0] 1000;\nmu 1 [mPa.s];\nc0 20 [m/s];\n",
+                                   "rho0 1000 [kg/m3];\nmu [1 -1 -1 0 0] 1e-3;\nc0 [0 1 -1 0 0 0 0] 20;\n"})
+    {
+        const PhysicalConstants c = transport(text);
+        EXPECT_EQ(c.eos.rho0, si.eos.rho0) << text;
+        EXPECT_EQ(c.mu, si.mu) << text;
+        EXPECT_EQ(c.eos.c0, si.eos.c0) << text;
+        EXPECT_EQ(c.eos.gamma, si.eos.gamma) << text;
+    }
+    EXPECT_EQ(transport("B 2.2 [GPa];\n").eos.c0, transport("B 2.2e9;\n").eos.c0);
+    EXPECT_EQ(transport("B 22000 [bar];\n").eos.c0, std::sqrt(2.2e9 * 7.0 / 1000.0));
+
+    EXPECT_EQ(errorOf([] { transport("mu [0 2 -1 0 0 0 0] 1e-6;\nc0 20;\n"); }),
+              "constant/transportProperties:1: keyword 'mu': mu is a dynamic viscosity: dimensions "
+              "[1 -1 -1 0 0 0 0]; the dimension set [0 2 -1 0 0 0 0] differs");
+    EXPECT_EQ(errorOf([] { transport("mu 1e-3;\nc0 20 [m];\n"); }),
+              "constant/transportProperties:2: keyword 'c0': c0 is a velocity: [m] is a length; use " + velocityUnits);
+    EXPECT_EQ(errorOf([] { transport("B 1 [bars];\n"); }),
+              "constant/transportProperties:1: keyword 'B': unknown unit [bars]; did you mean 'bar'? (units of a "
+              "pressure: Pa, kPa, MPa, GPa, bar)");
+    EXPECT_EQ(errorOf([] { transport("c0 20;\ngamma 7 [s];\n"); }),
+              "constant/transportProperties:2: keyword 'gamma': gamma is dimensionless: [s] is a time; write the "
+              "number alone");
+    EXPECT_EQ(errorOf([] { transport("c0 20;\nrho0 abc;\n"); }),
+              "constant/transportProperties:2: keyword 'rho0': expected a number, found 'abc'");
+}
+
+TEST(CaseSettings, GravityInUnits)
+{
+    const auto g = [](const std::string& text) { return readGravity(Dictionary::parse(text, "constant/g")); };
+    const Eigen::Vector3d si(0, -9.81, 0);
+    EXPECT_EQ(g("value (0 -9.81 0);\n"), si);
+    EXPECT_EQ(g("value (0 -981 0) [cm/s2];\n"), si);
+    EXPECT_EQ(g("value (0 -9.81 0) [m/s2];\n"), si);
+    EXPECT_EQ(g("value [0 1 -2 0 0 0 0] (0 -9.81 0);\n"), si);
+    EXPECT_EQ(g("dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0) [m/s2];\n"), si);
+    EXPECT_EQ(errorOf([&] { g("value (0 -9.81 0) [m/s];\n"); }),
+              "constant/g:1: keyword 'value': value is an acceleration: [m/s] is a velocity; use m/s2, cm/s2, ft/s2");
+    EXPECT_EQ(errorOf([&] { g("value [0 1 -1 0 0 0 0] (0 -9.81 0);\n"); }),
+              "constant/g:1: keyword 'value': value is an acceleration: dimensions [0 1 -2 0 0 0 0]; the dimension "
+              "set [0 1 -1 0 0 0 0] is a velocity");
+    EXPECT_EQ(errorOf([&] { g("value (0 -9.81);\n"); }),
+              "constant/g:1: keyword 'value': expected a vector of 3 numbers (x y z), found '(0 -9.81)'");
 }

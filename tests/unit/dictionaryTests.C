@@ -7,6 +7,8 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace fs = std::filesystem;
 using seep::Dictionary;
@@ -998,4 +1000,282 @@ TEST(Dictionary, AValueFromAMacroSaysWhereItWasWritten)
                            "'notANumber' (from $d2, " +
                            (dir / "system/params").string() + ":1)");
     fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Physical quantities: `value`, `value [unit]`, `[dimension set] value`
+
+namespace {
+
+using seep::Dimension;
+
+double quantity(const std::string& value, const Dimension& d)
+{
+    return Dictionary::parse("x " + value + ";\n", "constant/porousProperties").getQuantity("x", d);
+}
+
+std::string quantityError(const std::string& value, const Dimension& d, const std::string& keyword = "K")
+{
+    return what(errorOf([&] {
+        Dictionary::parse("a 1;\n" + keyword + " " + value + ";\n", "constant/porousProperties")
+            .getQuantity(keyword, d);
+    }));
+}
+
+} // namespace
+
+TEST(Dictionary, SlashInsideAWordIsPartOfIt)
+{
+    const Dictionary d = Dictionary::parse("a m/s;\nb kg/m3;\nc m/day// a comment\n;\nd x/*a comment*/;\n"
+                                           "e 1/2;\nf a/b/c;\ng $a;\nh/i 3;\n",
+                                           "f");
+    const std::vector<std::pair<std::string, std::string>> words{
+        {"a", "m/s"}, {"b", "kg/m3"}, {"c", "m/day"}, {"d", "x"}, {"e", "1/2"}, {"f", "a/b/c"}, {"g", "m/s"}};
+    for (const auto& [key, text] : words)
+    {
+        ASSERT_EQ(d.entry(key).tokens.size(), 1u) << key;
+        EXPECT_EQ(d.entry(key).tokens[0].type, seep::Token::Type::word) << key;
+        EXPECT_EQ(d.get<std::string>(key), text) << key;
+    }
+    EXPECT_EQ(d.entry("c").where.line, 3);
+    EXPECT_EQ(d.get<int>("h/i"), 3);
+    // a '/' that does not follow a word's character is still no token
+    EXPECT_EQ(what(parseError("a 1;\nb / 2;\n")), "system/controlDict:2: unexpected character '/'");
+    EXPECT_EQ(what(parseError("a [/s];\n")), "system/controlDict:1: unexpected character '/'");
+}
+
+TEST(Dictionary, QuantityUnitsConvertToSI)
+{
+    using D = Dimension;
+    const std::vector<std::tuple<std::string, Dimension, double>> cases{
+        {"1 [m]", D::length, 1.0},
+        {"1 [cm]", D::length, 0.01},
+        {"1 [mm]", D::length, 0.001},
+        {"1 [km]", D::length, 1000.0},
+        {"1 [ft]", D::length, 0.3048},
+        {"1 [in]", D::length, 0.0254},
+        {"2 [ft]", D::length, 2 * 0.3048},
+        {"1 [m/s]", D::velocity, 1.0},
+        {"1 [cm/s]", D::velocity, 0.01},
+        {"1 [mm/s]", D::velocity, 0.001},
+        {"1 [m/min]", D::velocity, 1.0 / 60},
+        {"1 [m/h]", D::velocity, 1.0 / 3600},
+        {"1 [m/day]", D::velocity, 1.0 / 86400},
+        {"0.864 [m/day]", D::velocity, 0.864 / 86400},
+        {"1 [m/d]", D::velocity, 1.0 / 86400},
+        {"1 [ft/s]", D::velocity, 0.3048},
+        {"1 [ft/day]", D::velocity, 0.3048 / 86400},
+        {"1 [ft/d]", D::velocity, 0.3048 / 86400},
+        {"1 [m2]", D::area, 1.0},
+        {"1 [cm2]", D::area, 1e-4},
+        {"1 [mm2]", D::area, 1e-6},
+        {"1 [darcy]", D::area, 9.869233e-13},
+        {"2.5 [darcy]", D::area, 2.5 * 9.869233e-13},
+        {"1 [mD]", D::area, 9.869233e-16},
+        {"1000 [kg/m3]", D::density, 1000.0},
+        {"2.65 [g/cm3]", D::density, 2650.0},
+        {"2.65 [t/m3]", D::density, 2650.0},
+        {"1 [Pa]", D::pressure, 1.0},
+        {"101.325 [kPa]", D::pressure, 101325.0},
+        {"1 [MPa]", D::pressure, 1e6},
+        {"2.2 [GPa]", D::pressure, 2.2e9},
+        {"1 [bar]", D::pressure, 1e5},
+        {"1e-3 [Pa.s]", D::dynamicViscosity, 1e-3},
+        {"1 [mPa.s]", D::dynamicViscosity, 1e-3},
+        {"0.89 [cP]", D::dynamicViscosity, 0.89e-3},
+        {"1 [s]", D::time, 1.0},
+        {"5 [min]", D::time, 300.0},
+        {"2 [h]", D::time, 7200.0},
+        {"1 [day]", D::time, 86400.0},
+        {"1 [d]", D::time, 86400.0},
+        {"1 [year]", D::time, 365.25 * 86400},
+        {"9.81 [m/s2]", D::acceleration, 9.81},
+        {"981 [cm/s2]", D::acceleration, 9.81},
+        {"32.174 [ft/s2]", D::acceleration, 32.174 * 0.3048},
+        // a power of ten moves the decimal exponent: the same double as the SI value written out
+        {"1e-3 [cm/s]", D::hydraulicConductivity, 1e-5},
+        {"+1.5E+2 [mm]", D::length, 0.15},
+        {"5. [cm]", D::length, 0.05},
+        {".5 [km]", D::length, 500.0},
+        {"-3 [cm]", D::length, -0.03},
+        {"7e-2 [mm2]", D::permeability, 7e-8},
+    };
+    for (const auto& [text, dimension, si] : cases) EXPECT_EQ(quantity(text, dimension), si) << text;
+    EXPECT_EQ(quantity("1 [year]", D::time), 31557600.0);
+    EXPECT_EQ(quantity("1 [m/day]", D::velocity), 1.0 / 86400.0); // exactly as double arithmetic gives
+}
+
+TEST(Dictionary, UnitsOfEachDimension)
+{
+    using D = Dimension;
+    using Names = std::vector<std::string>;
+    EXPECT_EQ(seep::unitNames(D::length), (Names{"m", "cm", "mm", "km", "ft", "in"}));
+    EXPECT_EQ(seep::unitNames(D::velocity),
+              (Names{"m/s", "cm/s", "mm/s", "m/min", "m/h", "m/day", "m/d", "ft/s", "ft/day", "ft/d"}));
+    EXPECT_EQ(seep::unitNames(D::hydraulicConductivity), seep::unitNames(D::velocity));
+    EXPECT_EQ(seep::unitNames(D::area), (Names{"m2", "cm2", "mm2", "darcy", "mD"}));
+    EXPECT_EQ(seep::unitNames(D::permeability), seep::unitNames(D::area));
+    EXPECT_EQ(seep::unitNames(D::density), (Names{"kg/m3", "g/cm3", "t/m3"}));
+    EXPECT_EQ(seep::unitNames(D::pressure), (Names{"Pa", "kPa", "MPa", "GPa", "bar"}));
+    EXPECT_EQ(seep::unitNames(D::dynamicViscosity), (Names{"Pa.s", "mPa.s", "cP"}));
+    EXPECT_EQ(seep::unitNames(D::time), (Names{"s", "min", "h", "day", "d", "year"}));
+    EXPECT_EQ(seep::unitNames(D::acceleration), (Names{"m/s2", "cm/s2", "ft/s2"}));
+    EXPECT_TRUE(seep::unitNames(D::dimensionless).empty());
+    EXPECT_TRUE(D::velocity == D::hydraulicConductivity);
+    EXPECT_TRUE(D::area != D::length);
+}
+
+TEST(Dictionary, BareQuantityIsSIAndReadsAsANumber)
+{
+    const Dictionary d = Dictionary::parse("K 1e-5;\nw abc;\nv (1 2);\nsub { }\n", "constant/porousProperties");
+    EXPECT_EQ(d.getQuantity("K", Dimension::hydraulicConductivity), 1e-5);
+    EXPECT_EQ(d.getQuantityOrDefault("K", Dimension::hydraulicConductivity, 2.0), 1e-5);
+    EXPECT_EQ(d.getQuantityOrDefault("missing", Dimension::hydraulicConductivity, 2.0), 2.0);
+    // the messages of get<double>
+    EXPECT_EQ(what(errorOf([&] { d.getQuantity("w", Dimension::length); })),
+              "constant/porousProperties:2: keyword 'w': expected a number, found 'abc'");
+    EXPECT_EQ(what(errorOf([&] { d.getQuantity("v", Dimension::length); })),
+              "constant/porousProperties:3: keyword 'v': expected a number, found '(1 2)'");
+    EXPECT_EQ(what(errorOf([&] { d.getQuantity("sub", Dimension::length); })),
+              "constant/porousProperties:4: keyword 'sub': expected a number, found a dictionary");
+    EXPECT_EQ(what(errorOf([&] { d.getQuantity("missing", Dimension::length); })),
+              "constant/porousProperties: missing keyword 'missing' in dictionary 'constant/porousProperties'");
+    EXPECT_EQ(errorOf([&] { d.getQuantityOrDefault("w", Dimension::length, 1.0); }).line(), 2);
+}
+
+TEST(Dictionary, QuantityValueMayComeFromAMacro)
+{
+    const Dictionary d = Dictionary::parse("Ksand 1e-3;\nzone { K $Ksand [cm/s]; }\n", "constant/porousProperties");
+    EXPECT_EQ(d.subDict("zone").getQuantity("K", Dimension::hydraulicConductivity), 1e-5);
+}
+
+TEST(Dictionary, OpenFOAMDimensionSets)
+{
+    const Dimension kinematicViscosity{{0, 2, -1, 0, 0, 0, 0}, "a kinematic viscosity"};
+    EXPECT_EQ(quantity("[0 2 -1 0 0 0 0] 1e-06", kinematicViscosity), 1e-06);
+    EXPECT_EQ(quantity("[1 -1 -1 0 0 0 0] 1e-3", Dimension::dynamicViscosity), 1e-3);
+    EXPECT_EQ(quantity("[1 -1 -1 0 0] 1e-3", Dimension::dynamicViscosity), 1e-3); // the older five
+    EXPECT_EQ(quantity("[1 -1 -1.0 0 0 0 0] 1e-3", Dimension::dynamicViscosity), 1e-3);
+    EXPECT_EQ(quantity("[0 0 0 0 0 0 0] 0.4", Dimension::dimensionless), 0.4);
+    EXPECT_EQ(quantity("[0 1 -1 0 0 0 0] 1e-5", Dimension::hydraulicConductivity), 1e-5);
+
+    EXPECT_EQ(quantityError("[0 1 0 0 0 0 0] 1e-5", Dimension::hydraulicConductivity),
+              "constant/porousProperties:2: keyword 'K': K is a velocity (hydraulic conductivity): dimensions "
+              "[0 1 -1 0 0 0 0]; the dimension set [0 1 0 0 0 0 0] is a length");
+    EXPECT_EQ(quantityError("[0 2 -1 0 0 0 0] 1e-6", Dimension::dynamicViscosity, "mu"),
+              "constant/porousProperties:2: keyword 'mu': mu is a dynamic viscosity: dimensions "
+              "[1 -1 -1 0 0 0 0]; the dimension set [0 2 -1 0 0 0 0] differs");
+    EXPECT_EQ(quantityError("[0 1 -1 0 0] 1e-5", Dimension::dimensionless, "porosity"),
+              "constant/porousProperties:2: keyword 'porosity': porosity is dimensionless: dimensions "
+              "[0 0 0 0 0 0 0]; the dimension set [0 1 -1 0 0] is a velocity");
+    EXPECT_EQ(quantityError("[0 1 -1 0 0 0 1e400] 1e-5", Dimension::hydraulicConductivity),
+              "constant/porousProperties:2: keyword 'K': K is a velocity (hydraulic conductivity): dimensions "
+              "[0 1 -1 0 0 0 0]; the dimension set [0 1 -1 0 0 0 1e400] differs");
+    EXPECT_EQ(quantityError("[0 1 -1] 1e-5", Dimension::hydraulicConductivity),
+              "constant/porousProperties:2: keyword 'K': a dimension set holds the 7 (or 5) exponents of kg m s K "
+              "mol A cd, found '[0 1 -1]'");
+    EXPECT_EQ(quantityError("[0 1 x 0 0 0 0] 1e-5", Dimension::hydraulicConductivity),
+              "constant/porousProperties:2: keyword 'K': a dimension set holds the 7 (or 5) exponents of kg m s K "
+              "mol A cd, found '[0 1 x 0 0 0 0]'");
+    EXPECT_EQ(quantityError("[m/s] 1e-5", Dimension::hydraulicConductivity),
+              "constant/porousProperties:2: keyword 'K': the unit goes after the value: '1e-5 [m/s]', found "
+              "'[m/s] 1e-5'");
+}
+
+TEST(Dictionary, QuantityUnitErrors)
+{
+    const Dimension& K = Dimension::hydraulicConductivity;
+    EXPECT_EQ(quantityError("1e-3 [cm/sec]", K),
+              "constant/porousProperties:2: keyword 'K': unknown unit [cm/sec]; did you mean 'cm/s'? (units of a "
+              "velocity (hydraulic conductivity): m/s, cm/s, mm/s, m/min, m/h, m/day, m/d, ft/s, ft/day, ft/d)");
+    EXPECT_EQ(quantityError("1 [furlong/fortnight]", K),
+              "constant/porousProperties:2: keyword 'K': unknown unit [furlong/fortnight] (units of a velocity "
+              "(hydraulic conductivity): m/s, cm/s, mm/s, m/min, m/h, m/day, m/d, ft/s, ft/day, ft/d)");
+    EXPECT_EQ(quantityError("1 [md]", Dimension::permeability, "k"),
+              "constant/porousProperties:2: keyword 'k': unknown unit [md]; did you mean 'mD'? (units of an area "
+              "(intrinsic permeability): m2, cm2, mm2, darcy, mD)");
+    EXPECT_EQ(quantityError("1 [KPA]", Dimension::pressure, "B"), // the same but for case first
+              "constant/porousProperties:2: keyword 'B': unknown unit [KPA]; did you mean 'kPa'? (units of a "
+              "pressure: Pa, kPa, MPa, GPa, bar)");
+    EXPECT_EQ(quantityError("1e-5 [m]", K),
+              "constant/porousProperties:2: keyword 'K': K is a velocity (hydraulic conductivity): [m] is a length; "
+              "use m/s, cm/s, mm/s, m/min, m/h, m/day, m/d, ft/s, ft/day, ft/d");
+    EXPECT_EQ(quantityError("1 [darcy]", Dimension::length, "D50"),
+              "constant/porousProperties:2: keyword 'D50': D50 is a length: [darcy] is an area; use m, cm, mm, km, "
+              "ft, in");
+    EXPECT_EQ(quantityError("0.3 [m]", Dimension::dimensionless, "porosity"),
+              "constant/porousProperties:2: keyword 'porosity': porosity is dimensionless: [m] is a length; write "
+              "the number alone");
+    EXPECT_EQ(quantityError("0.3 [percent]", Dimension::dimensionless, "porosity"),
+              "constant/porousProperties:2: keyword 'porosity': unknown unit [percent]; porosity is dimensionless: "
+              "write the number alone");
+}
+
+TEST(Dictionary, MalformedQuantities)
+{
+    const Dimension& K = Dimension::hydraulicConductivity;
+    const std::string expected = "expected 'value', 'value [unit]' or '[dimension set] value', ";
+    EXPECT_EQ(quantityError("1e-5 [m/s", K),
+              "constant/porousProperties:2: keyword 'K': unclosed '[' (missing ']'), found '1e-5 [m/s'");
+    EXPECT_EQ(quantityError("1e-5 m/s]", K),
+              "constant/porousProperties:2: keyword 'K': unexpected ']' (no matching '['), found '1e-5 m/s]'");
+    EXPECT_EQ(quantityError("1e-5 ] m/s [", K),
+              "constant/porousProperties:2: keyword 'K': unexpected ']' (no matching '['), found '1e-5] m/s ['");
+    for (const std::string value :
+         {"1e-5 []", "1e-5 [m s]", "1e-5 [m/s] [s]", "abc [m/s]", "[0 1 -1 0 0 0 0]", "1e-5 [0 1 -1 0 0 0 0]",
+          "[0 1 -1 0 0 0 0] 1e-5 [m/s]", "1e-5 2 [m/s]", "(1e-5) [m/s]", "1e-5 [[m/s]]", "[[0 1 -1 0 0 0 0]] 1e-5",
+          "1e-5 [\"m/s\"]", "[0 1 -1 0 0 0 0] abc"})
+    {
+        const Dictionary d = Dictionary::parse("a 1;\nK " + value + ";\n", "constant/porousProperties");
+        EXPECT_EQ(quantityError(value, K), "constant/porousProperties:2: keyword 'K': " + expected + d.foundText("K"))
+            << value;
+    }
+    EXPECT_EQ(quantityError("1e-5 [m s]", K),
+              "constant/porousProperties:2: keyword 'K': " + expected + "found '1e-5 [m s]'");
+    EXPECT_EQ(quantityError("1e308 [km]", Dimension::length, "D50"),
+              "constant/porousProperties:2: keyword 'D50': out of range for a number, found '1e308 [km]'");
+    EXPECT_EQ(quantityError("1e999 [m]", Dimension::length, "D50"),
+              "constant/porousProperties:2: keyword 'D50': out of range for a number, found '1e999 [m]'");
+    EXPECT_EQ(quantityError("1e999999999999 [cm]", Dimension::length, "D50"),
+              "constant/porousProperties:2: keyword 'D50': out of range for a number, found '1e999999999999 [cm]'");
+    EXPECT_EQ(quantityError("1e305 [year]", Dimension::time, "endTime"),
+              "constant/porousProperties:2: keyword 'endTime': out of range for a number, found '1e305 [year]'");
+    EXPECT_EQ(quantityError("[0 1 -1 0 0 0 0] 1e999", K),
+              "constant/porousProperties:2: keyword 'K': out of range for a number, found '[0 1 -1 0 0 0 0] 1e999'");
+}
+
+TEST(Dictionary, VectorQuantities)
+{
+    const auto g = [](const std::string& value) {
+        return Dictionary::parse("value " + value + ";\n", "constant/g")
+            .getVectorQuantity("value", 3, Dimension::acceleration);
+    };
+    EXPECT_EQ(g("(0 -9.81 0)"), (std::vector<double>{0, -9.81, 0}));
+    EXPECT_EQ(g("(0 -981 0) [cm/s2]"), (std::vector<double>{0, -9.81, 0}));
+    EXPECT_EQ(g("[0 1 -2 0 0 0 0] (0 -9.81 0)"), (std::vector<double>{0, -9.81, 0}));
+    EXPECT_EQ(g("(0 -32.174 0) [ft/s2]"), (std::vector<double>{0, -32.174 * 0.3048, 0}));
+    EXPECT_EQ(what(errorOf([&] { g("(0 -9.81 0) [m/s]"); })),
+              "constant/g:1: keyword 'value': value is an acceleration: [m/s] is a velocity; use m/s2, cm/s2, ft/s2");
+    EXPECT_EQ(what(errorOf([&] { g("(0 -9.81) [m/s2]"); })),
+              "constant/g:1: keyword 'value': expected '(x y z)', '(x y z) [unit]' or '[dimension set] (x y z)', "
+              "found '(0 -9.81) [m/s2]'");
+    EXPECT_EQ(what(errorOf([&] { g("(0 -9.81)"); })),
+              "constant/g:1: keyword 'value': expected a vector of 3 numbers (x y z), found '(0 -9.81)'");
+}
+
+// Entries read as plain numbers refuse a unit rather than drop it.
+TEST(Dictionary, PlainReadsTakeNoUnit)
+{
+    const Dictionary d = Dictionary::parse("x 1e-5 [m/s];\nn 3 [s];\ng (0 -9.81 0) [m/s2];\nt [0 0 1 0 0 0 0] 10;\n",
+                                           "system/controlDict");
+    EXPECT_EQ(what(errorOf([&] { d.get<double>("x"); })),
+              "system/controlDict:1: keyword 'x' takes no unit: expected a number, found '1e-5 [m/s]'");
+    EXPECT_EQ(what(errorOf([&] { d.getOrDefault<int>("n", 1); })),
+              "system/controlDict:2: keyword 'n' takes no unit: expected an integer, found '3 [s]'");
+    EXPECT_EQ(what(errorOf([&] { d.getNumbers("g", 3); })),
+              "system/controlDict:3: keyword 'g' takes no unit: expected a vector of 3 numbers (x y z), found "
+              "'(0 -9.81 0) [m/s2]'");
+    EXPECT_EQ(what(errorOf([&] { d.get<double>("t"); })),
+              "system/controlDict:4: keyword 't' takes no unit: expected a number, found '[0 0 1 0 0 0 0] 10'");
+    EXPECT_EQ(d.getQuantity("t", Dimension::time), 10.0);
 }
