@@ -11,16 +11,27 @@ Description
     surface do; on a lattice of spacing h/1.5 the weights sum to 1 within 0.09 % (C2: 0.3 %).
     Smooth in time, unlike counting crossing particles; unlike a line integral of the interpolated
     velocity, not pulled down by the walls' zero velocity near the base (docs/accuracy.md).
-    Written to postProcessing/<name>/<startTime>/sectionFlow.dat, columns `# Time q(x=x1) ...`.
+    The same through any segment from a to b (a sloped section, a dam's base, a line through a
+    core), to the right going from a to b (a segment drawn upwards counts flow in +x): for a
+    segment steeper than 45 degrees, q = integral over y of (u_x - u_y dx/dy) dy, the particles
+    weighted by their horizontal distance from it; for a flatter one, q = integral over x of
+    (u_x dy/dx - u_y) dx, weighted by their vertical distance. The band's ends are level (plumb),
+    so that a section from a horizontal base to above the free surface loses nothing at them.
+    Written to postProcessing/<name>/<startTime>/sectionFlow.dat, columns
+    `# Time q(x=x1) ... q(ax,ay)-(bx,by) ...`.
 
 Usage
     sectionFlow { type sectionFlow; sections (1 2.5 4); writeInterval 0.5; }
+    throughCore { type sectionFlow; lines (((20 0) (22 10)) ((30 0) (30 8))); writeInterval 0.5; }
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "FunctionObject.H"
 
 #include "TimeSeriesFile.H"
+
+#include <array>
+#include <vector>
 
 namespace seep {
 
@@ -31,10 +42,16 @@ public:
     explicit SectionFlow(const FunctionObjectArgs<D>& a);
     void write(double time, const System<D>& sys, const RateEvaluator<D>& kernel) override;
 
+    struct Line
+    {
+        std::array<double, 2> a, b;
+    };
     static double discharge(const System<D>& sys, double x);
+    static double discharge(const System<D>& sys, const Line& line);
 
 private:
     std::vector<double> xs_;
+    std::vector<Line> lines_;
     TimeSeriesFile out_;
 };
 

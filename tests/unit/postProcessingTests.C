@@ -56,6 +56,25 @@ TEST(SectionFlow, LinearProfileIntegratesExactly)
     EXPECT_NEAR(SectionFlow<2>::discharge(sys, 2.0), 2.0, 2.0e-3);
 }
 
+// Segments: through any line from the base to above the surface of the uniform stream, 0.3 m/s
+// over 2 m, the discharge is 0.6 m2/s whatever its slope; drawn downwards it counts -0.6; one
+// rising 0.1 m over 2 m inside the stream carries 0.3 x 0.1 = 0.03 m2/s of it, and 0.5 m2/s of a
+// uniform upward 0.25 m/s over its 2 m. Tolerance as for the vertical lines (0.1 %): the weight is the same,
+// across the lattice's columns or rows.
+TEST(SectionFlow, SlopedSegments)
+{
+    using Line = SectionFlow<2>::Line;
+    const System<2> sys = channel(0.1, 2.0, [](double) { return 0.3; });
+    for (const Line& l : {Line{{1.0, 0.0}, {2.0, 2.5}}, Line{{2.9, 0.0}, {1.3, 2.4}}, Line{{2.0, 0.0}, {2.0, 3.0}}})
+        EXPECT_NEAR(SectionFlow<2>::discharge(sys, l), 0.6, 0.6e-3) << l.a[0] << ' ' << l.b[0];
+    EXPECT_NEAR(SectionFlow<2>::discharge(sys, Line{{2.0, 2.5}, {1.0, 0.0}}), -0.6, 0.6e-3);
+    EXPECT_NEAR(SectionFlow<2>::discharge(sys, Line{{1.0, 1.0}, {3.0, 1.1}}), 0.03, 0.03e-3);
+    System<2> up = channel(0.1, 2.0, [](double) { return 0.0; });
+    for (auto& v : up.fluid.v) v = Vec<2>(0.0, 0.25);
+    // drawn leftwards the right-hand normal points up
+    EXPECT_NEAR(SectionFlow<2>::discharge(up, Line{{3.0, 1.0}, {1.0, 1.05}}), 0.5, 0.5e-3);
+}
+
 // Buffer particles are the reservoir's, not the domain's water: they are left out.
 TEST(SectionFlow, CountsWaterOnly)
 {
