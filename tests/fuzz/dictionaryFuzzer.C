@@ -59,9 +59,9 @@ void readEverything(const seep::Dictionary& dict, int depth)
         attempt([&] { dict.getScalarList(key); });
         attempt([&] { dict.getVectorList(key, 2); });
         attempt([&] { dict.getVectorList(key, 3); });
-        attempt([&] { dict.getQuantity(key, Dimension::hydraulicConductivity); });
-        attempt([&] { dict.getQuantity(key, Dimension::dimensionless); });
-        attempt([&] { dict.getVectorQuantity(key, 3, Dimension::acceleration); });
+        attempt([&] { dict.getQuantity(key, seep::Dimension::hydraulicConductivity); });
+        attempt([&] { dict.getQuantity(key, seep::Dimension::dimensionless); });
+        attempt([&] { dict.getVectorQuantity(key, 3, seep::Dimension::acceleration); });
         attempt([&] { dict.getWord(key, {"on", "off", "Verlet", "symplectic"}); });
         attempt([&] {
             if (depth < 8)
