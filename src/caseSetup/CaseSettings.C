@@ -128,7 +128,8 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
     {
         if (!e.isDict()) all.fail(e.keyword, "each soil zone is a sub-dictionary: " + e.keyword + " { ... }");
         const Dictionary& z = *e.dict;
-        z.checkKeywords({"dragLaw", "D50", "k", "K", "porosity", "rhoPartial", "rhoIntrinsic"});
+        z.checkKeywords(
+            {"dragLaw", "D50", "k", "K", "porosity", "rhoPartial", "rhoIntrinsic", "anisotropy", "beddingAngle"});
         SoilZone s;
         s.name = e.keyword;
         s.law = z.getWord("dragLaw", DragLawTable::types());
@@ -182,6 +183,17 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
         }
         if (!(c.mu > 0.0)) z.fail("dragLaw", "the drag law needs a positive viscosity mu in transportProperties");
         s.drag = law->coefficients(s.permeability, s.porosity, c.mu);
+
+        // bedding: the permeability above is along it; across it anisotropy times that
+        s.anisotropy = z.getQuantityOrDefault("anisotropy", Dimension::dimensionless, 1.0);
+        if (!(s.anisotropy > 0.0))
+            z.fail("anisotropy",
+                   "anisotropy (K across the bedding over K along it) must be positive; " + z.foundText("anisotropy"));
+        const double degrees = z.getQuantityOrDefault("beddingAngle", Dimension::dimensionless, 0.0);
+        if (!(degrees >= -180.0 && degrees <= 180.0))
+            z.fail("beddingAngle", "beddingAngle (degrees from +x, counterclockwise) must lie between -180 and 180; " +
+                                       z.foundText("beddingAngle"));
+        s.beddingAngle = degrees * (M_PI / 180.0);
         zones.push_back(s);
     }
     return zones;

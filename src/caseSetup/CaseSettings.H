@@ -3,7 +3,7 @@ Description
     The physical and numerical settings of a case, read from constant/ and system/:
       constant/transportProperties  rho0, mu, c0 (or B), gamma
       constant/g                    gravity vector
-      constant/porousProperties     soil zones and their drag law
+      constant/porousProperties     soil zones, their drag law and bedding
       system/sphSchemes             kernel, h/dp, density diffusion, viscosity, time integration
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -26,8 +26,10 @@ struct SoilZone
     std::string law = "Ergun";   // the drag law's type (dragLaws/DragLawTable.H)
     double porosity = 0.5;       // n = 1 - soil volume fraction
     double partialDensity = 0.0; // soil mass per mixture volume [kg/m^3] (for the particle mass)
-    double permeability = 0.0;   // k [m^2], from D50 by eq. (8), or given as k or K
-    DragCoefficients drag;       // mu/k and beta (zero for Darcy)
+    double permeability = 0.0;   // k [m^2], from D50 by eq. (8), or given as k or K; along the bedding
+    DragCoefficients drag;       // mu/k and beta (zero for Darcy), of k along the bedding
+    double anisotropy = 1.0;     // K across the bedding over K along it (DragLaw.H: beddedLinearDrag)
+    double beddingAngle = 0.0;   // radians: the bedding's angle from +x, counterclockwise
 };
 
 struct CaseSettings

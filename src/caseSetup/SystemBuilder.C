@@ -111,16 +111,27 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     w.vNoSlip.assign(w.size(), Vec<2>::Zero());
     w.rho.assign(w.size(), rho0);
     w.p.assign(w.size(), 0.0);
+    // a bedded zone among the soil's makes the linear drag a tensor (SoilCoupling.H); without one
+    // its deviator arrays are not allocated
+    const bool bedded =
+        std::any_of(zoneOf.begin(), zoneOf.end(), [](const SoilZone* z) { return z->anisotropy != 1.0; });
     for (std::size_t j = 0; j < s.size(); ++j)
     {
         const SoilZone& z = *zoneOf[j];
         s.volume.push_back(s.mass[j] / z.partialDensity);
         s.porosity.push_back(z.porosity);
-        s.dragLinear.push_back(z.drag.linear);
+        if (bedded)
+        {
+            const BeddedLinearDrag b = beddedLinearDrag(z.drag.linear, z.anisotropy, z.beddingAngle);
+            s.dragLinear.push_back(b.isotropic);
+            s.dragDeviator.push_back(Deviator<2>(b.xx, b.xy));
+        }
+        else
+            s.dragLinear.push_back(z.drag.linear);
         s.dragQuadratic.push_back(z.drag.quadratic);
         s.zone.push_back(int(&z - settings.zones.data()));
     }
-    f.use({lagged, sys.hasSoil()}); // keeps what v0, rho0 and diffusion0 were given above
+    f.use({lagged, sys.hasSoil(), bedded}); // keeps what v0, rho0 and diffusion0 were given above
 
     if (blocks.hasDomain)
     {

@@ -5,6 +5,8 @@ Description
        buffer particles (whose state is imposed, not integrated).
      - WallParticles: fixed dummy particles whose pressure follows the fluid (Adami et al. 2012).
      - SoilParticles: fixed soil skeleton; the fluid only reads porosity and drag coefficients.
+    A bedded soil's linear drag is a tensor mu k^-1 = dragLinear I + Dev, Dev its traceless part
+    (docs/model.md section 2), stored as a Deviator: in 2-D (Dev_xx, Dev_xy), Dev_yy = -Dev_xx.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -22,13 +24,20 @@ enum class Kind : std::uint8_t { fluid = 0, wall = 1, soil = 2, inlet = 3, outle
 constexpr const char* kindNames[] = {"fluid", "wall", "soil", "inlet", "outlet"};
 constexpr int kindCount = int(sizeof(kindNames) / sizeof(kindNames[0]));
 
+// The independent components of the traceless part of a symmetric D x D tensor: in 2-D
+// (T_xx, T_xy), T_yy = -T_xx.
+template<int D>
+using Deviator = Eigen::Matrix<double, D*(D + 1) / 2 - 1, 1>;
+
 // The optional arrays of the water, each kept only where the case uses it (a term a case does
 // not use costs nothing, memory included): `lagged` for the Verlet scheme (VerletIntegrator.H),
-// `soil` for a case with soil (SoilCoupling.H).
+// `soil` for a case with soil (SoilCoupling.H), `anisotropic` for soil of which a zone is bedded
+// (its permeability a tensor; with `soil`).
 struct FluidArrayUse
 {
     bool lagged = false;
     bool soil = false;
+    bool anisotropic = false;
 };
 
 template<int D>
@@ -53,8 +62,11 @@ struct FluidParticles
     std::vector<float> drhodtDiffusion; // the density diffusion's part
     std::vector<float> drhodtWall;      // the walls' part (continuity with wall particles)
     std::vector<float> diffusion0;      // drhodtDiffusion of the step before
-    // use().soil only: the soil seen by each water particle
+    // use().soil only: the soil seen by each water particle (dragLinear: the isotropic part of
+    // mu k^-1, mu/k in an isotropic soil)
     std::vector<double> soilShepard, porosity, dragLinear, dragQuadratic;
+    // use().anisotropic only: the traceless part of mu k^-1 (zero in isotropic soil)
+    std::vector<Deviator<D>> dragDeviator;
 
     std::size_t size() const { return x.size(); }
     const FluidArrayUse& use() const { return use_; }
@@ -175,6 +187,7 @@ private:
         fn(porosity, 1.0, use_.soil);
         fn(dragLinear, 0.0, use_.soil);
         fn(dragQuadratic, 0.0, use_.soil);
+        fn(dragDeviator, Deviator<D>::Zero().eval(), use_.anisotropic);
     }
 };
 
@@ -194,10 +207,11 @@ struct SoilParticles
 {
     std::vector<Vec<D>> x;
     std::vector<double> mass;
-    std::vector<double> volume;        // m_j / rho_j: the mixture volume the particle stands for
-    std::vector<double> porosity;      // 1 - soil volume fraction
-    std::vector<double> dragLinear;    // mu / k  [kg/(m^3 s)]
-    std::vector<double> dragQuadratic; // beta    [1/m]
+    std::vector<double> volume;            // m_j / rho_j: the mixture volume the particle stands for
+    std::vector<double> porosity;          // 1 - soil volume fraction
+    std::vector<double> dragLinear;        // mu / k  [kg/(m^3 s)]; bedded: the isotropic part of mu k^-1
+    std::vector<double> dragQuadratic;     // beta    [1/m]
+    std::vector<Deviator<D>> dragDeviator; // the traceless part of mu k^-1; empty unless a zone is bedded
     std::vector<int> zone;
     std::vector<long> id;
     std::size_t size() const { return x.size(); }

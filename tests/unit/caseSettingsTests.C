@@ -154,6 +154,39 @@ TEST(CaseSettings, ZoneUnitErrors)
               "constant/porousProperties:6: keyword 'K': expected a number, found 'notAValue'");
 }
 
+// A bedded zone: anisotropy (K across the bedding over K along it) and beddingAngle (degrees from
+// +x, counterclockwise, stored in radians); the permeability given is along the bedding.
+TEST(CaseSettings, ZoneBedding)
+{
+    const SoilZone plain = zone("K 1e-5;\nporosity 0.5;\n");
+    EXPECT_EQ(plain.anisotropy, 1.0);
+    EXPECT_EQ(plain.beddingAngle, 0.0);
+    const SoilZone bedded = zone("K 1e-5;\nporosity 0.5;\nanisotropy 0.1;\nbeddingAngle 10;\n");
+    EXPECT_EQ(bedded.anisotropy, 0.1);
+    EXPECT_EQ(bedded.beddingAngle, 10.0 * (M_PI / 180.0));
+    EXPECT_EQ(bedded.permeability, plain.permeability);
+    EXPECT_EQ(bedded.drag.linear, plain.drag.linear);
+    EXPECT_EQ(zone("K 1e-5;\nporosity 0.5;\nanisotropy 4;\nbeddingAngle -180;\n").beddingAngle, -M_PI);
+    EXPECT_EQ(zone("K 1e-5;\nporosity 0.5;\nbeddingAngle [0 0 0 0 0 0 0] 180;\n").beddingAngle, M_PI);
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5;\nanisotropy 0;\n"); }),
+              "constant/porousProperties:8: keyword 'anisotropy': anisotropy (K across the bedding over K along "
+              "it) must be positive; found '0'");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nanisotropy -0.5;\nporosity 0.5;\n"); }),
+              "constant/porousProperties:7: keyword 'anisotropy': anisotropy (K across the bedding over K along "
+              "it) must be positive; found '-0.5'");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5;\nbeddingAngle 190;\n"); }),
+              "constant/porousProperties:8: keyword 'beddingAngle': beddingAngle (degrees from +x, "
+              "counterclockwise) must lie between -180 and 180; found '190'");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5;\nbeddingAngle -180.5;\n"); }),
+              "constant/porousProperties:8: keyword 'beddingAngle': beddingAngle (degrees from +x, "
+              "counterclockwise) must lie between -180 and 180; found '-180.5'");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5;\nbeddingAngle 10 [deg];\n"); }),
+              "constant/porousProperties:8: keyword 'beddingAngle': unknown unit [deg]; beddingAngle is "
+              "dimensionless: write the number alone");
+    EXPECT_EQ(errorOf([] { zone("K 1e-5;\nporosity 0.5;\nanisotrophy 0.1;\n"); }),
+              "constant/porousProperties:8: unknown keyword 'anisotrophy'; did you mean 'anisotropy'?");
+}
+
 TEST(CaseSettings, TransportPropertiesInUnits)
 {
     const PhysicalConstants si = transport("rho0 1000;\nmu 1e-3;\nc0 20;\ngamma 7;\n");

@@ -1,13 +1,17 @@
 // The time integrators (SymplecticIntegrator.H, VerletIntegrator.H) on one particle whose
 // acceleration is known in closed form, so that their errors can be measured against the exact
-// motion.
+// motion; the exact drag integration, isotropic and of a bedded soil's tensor.
+#include "DragLaw.H"
 #include "SymplecticIntegrator.H"
 #include "VerletIntegrator.H"
 
 #include <gtest/gtest.h>
+#include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <utility>
 
 using namespace seep;
 
@@ -158,4 +162,129 @@ TEST(ExactDrag, VerletStableFarBeyondTheExplicitLimit)
         verlet.step(sys, dt, true);
     }
     EXPECT_LT((sys.fluid.v[0] - a / lambda).norm(), 1e-9);
+}
+
+namespace {
+
+// A bedded soil's decay tensor Lambda = lambda I + T, T = (t_xx t_xy; t_xy -t_xx).
+Eigen::Matrix2d decayTensor(double lambda, const Deviator<2>& t)
+{
+    Eigen::Matrix2d L;
+    L << lambda + t[0], t[1], t[1], lambda - t[0];
+    return L;
+}
+
+// v(tau) and x(tau) - x(0) of dv/dt = a - Lambda v, dx/dt = v by the matrix exponential of the
+// augmented system d/dt (x, v, a) = ((0 I 0) (0 -Lambda I) (0 0 0)) (x, v, a): no inverse of
+// Lambda, so singular and stiff Lambda alike (Eigen's MatrixFunctions: Pade with scaling and
+// squaring).
+std::pair<Vec<2>, Vec<2>> augmentedExponential(const Eigen::Matrix2d& L, const Vec<2>& v, const Vec<2>& a, double tau)
+{
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    M.block<2, 2>(0, 2).setIdentity();
+    M.block<2, 2>(2, 2) = -L;
+    M.block<2, 2>(2, 4).setIdentity();
+    const Eigen::Matrix<double, 6, 6> E = (M * tau).exp();
+    Eigen::Matrix<double, 6, 1> s;
+    s << 0.0, 0.0, v, a;
+    const Eigen::Matrix<double, 6, 1> e = E * s;
+    return {e.segment<2>(2), e.head<2>()};
+}
+
+} // namespace
+
+TEST(ExactDrag, TensorClosedFormIsTheMatrixExponential)
+{
+    // v(tau) and the displacement on Lambda's eigenspaces (onDecayEigenspaces) against the
+    // matrix exponential of the augmented system. Tolerance 1e-12 of the larger of |v(tau)| and
+    // tau |a| (or of |x(tau)|): both are double precision, the exponential's scaling and
+    // squaring loses about log2 |M tau| (<= 6 here) bits and the closed form a few ulp; a wrong
+    // eigenvalue, projector or sign would be off by the drag itself (1e-3 .. 1).
+    const Vec<2> v(2.0, -1.0), a(0.5, 3.0);
+    const double tau = 1e-3;
+    struct Case
+    {
+        double lambda;
+        Deviator<2> t;
+    };
+    const Case cases[] = {
+        {3.0, Deviator<2>(1.0, 2.0)},                             // mild
+        {5e4, Deviator<2>(-3e4, 2.5e4)},                          // stiff: (lambda +- delta) tau = 89, 11
+        {4e3, Deviator<2>(0.0, -3.9e3)},                          // the bedding at 45 degrees, near-singular
+        {4e3, Deviator<2>(4e3 * 0.6, 4e3 * 0.8)},                 // lambda = delta: one eigenvalue zero
+        {4e3, Deviator<2>(4e3 * 0.6 * (1.0 + 1e-15), 4e3 * 0.8)}, // round-off: lambda - delta below zero
+    };
+    for (const Case& c : cases)
+    {
+        const auto [vExact, xExact] = augmentedExponential(decayTensor(c.lambda, c.t), v, a, tau);
+        const Vec<2> vClosed = decayingVelocity(v, a, c.lambda, c.t, tau);
+        const Vec<2> xClosed = decayingDisplacement(v, a, c.lambda, c.t, tau);
+        const double vScale = std::max(vExact.norm(), tau * a.norm());
+        EXPECT_LT((vClosed - vExact).norm(), 1e-12 * vScale) << "lambda " << c.lambda << " t " << c.t.transpose();
+        EXPECT_LT((xClosed - xExact).norm(), 1e-12 * xExact.norm())
+            << "lambda " << c.lambda << " t " << c.t.transpose();
+    }
+}
+
+TEST(ExactDrag, TensorOfZeroDeviatorIsTheIsotropicFormula)
+{
+    // delta = 0: the scalar formulas themselves, bit for bit; delta tau = 1e-14: within round-off
+    // of them (the difference is of order delta tau |v|, 1e-14, against 1e-12 allowed)
+    const Vec<2> v(2.0, -1.0), a(0.5, 3.0);
+    const double tau = 1e-3;
+    for (double lambda : {0.0, 0.3, 40.0, 5e4})
+    {
+        EXPECT_EQ(decayingVelocity(v, a, lambda, Deviator<2>::Zero(), tau), decayingVelocity(v, a, lambda, tau));
+        EXPECT_EQ(decayingDisplacement(v, a, lambda, Deviator<2>::Zero(), tau),
+                  decayingDisplacement(v, a, lambda, tau));
+        const Deviator<2> tiny(0.6e-11, -0.8e-11);
+        EXPECT_LT((decayingVelocity(v, a, lambda + 1e-11, tiny, tau) - decayingVelocity(v, a, lambda, tau)).norm(),
+                  1e-12 * v.norm());
+        EXPECT_LT(
+            (decayingDisplacement(v, a, lambda + 1e-11, tiny, tau) - decayingDisplacement(v, a, lambda, tau)).norm(),
+            1e-12 * tau * v.norm());
+    }
+}
+
+TEST(ExactDrag, BothIntegratorsSettleOnTheTensorBalance)
+{
+    // A bedded Darcy soil, the bedding at 30 degrees and K across a quarter of K along it, with
+    // mu/k_along / rho = 1e4 1/s, at dt = 1e-2 (the eigenvalues' dt 100 and 400, far beyond the
+    // explicit drag's limit 2): the velocity settles on Lambda^-1 a, the drag balancing a, whose
+    // direction leans towards the bedding. Tolerance 1e-9 of |v|: what is left after 200 steps
+    // is round-off (the slowest mode decays by e^-100 a step).
+    const double rho = 1000.0, linear = 1e7, angle = M_PI / 6.0;
+    const BeddedLinearDrag b = beddedLinearDrag(linear, 0.25, angle);
+    const Vec<2> a = Vec<2>(0.0, -9.81).cast<float>().cast<double>(); // as dvdt stores it (Particles.H)
+    const Vec<2> balance = decayTensor(b.isotropic / rho, Deviator<2>(b.xx / rho, b.xy / rho)).inverse() * a;
+    const auto bedded = [&] {
+        System<2> sys;
+        sys.fluid.add(Vec<2>(0, 0), Vec<2>(1, 0), rho, 0.0, 1.0, Kind::fluid, 0);
+        sys.fluid.use({true, true, true});
+        sys.fluid.soilShepard[0] = 1.0;
+        sys.fluid.dragLinear[0] = b.isotropic;
+        sys.fluid.dragDeviator[0] = Deviator<2>(b.xx, b.xy);
+        return sys;
+    };
+    const double dt = 1e-2;
+    auto verletSys = bedded();
+    VerletIntegrator<2> verlet(40);
+    for (int s = 0; s < 200; ++s)
+    {
+        verletSys.fluid.dvdt[0] = a.cast<float>();
+        verlet.step(verletSys, dt, true);
+    }
+    EXPECT_LT((verletSys.fluid.v[0] - balance).norm(), 1e-9 * balance.norm());
+    auto symplecticSys = bedded();
+    for (int s = 0; s < 200; ++s)
+    {
+        symplecticSys.fluid.dvdt[0] = a.cast<float>();
+        SymplecticIntegrator<2>::predict(symplecticSys, dt, true);
+        SymplecticIntegrator<2>::correct(symplecticSys, dt, true);
+    }
+    EXPECT_LT((symplecticSys.fluid.v[0] - balance).norm(), 1e-9 * balance.norm());
+    // gravity's flow leans from the vertical towards the bedding, which rises to the right: down
+    // and to the left (q = -(4.91 e_along + 2.12 n) / (mu/(k_along rho)), n the bedding's normal)
+    EXPECT_LT(balance[0], -0.5 * std::abs(balance[1]));
+    EXPECT_LT(balance[1], 0.0);
 }

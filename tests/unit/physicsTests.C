@@ -7,9 +7,11 @@
 #include "FluidForces.H"
 #include "Kernel.H"
 #include "SoilCoupling.H"
+#include "TimeStepControl.H"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -145,6 +147,107 @@ TEST(SoilCoupling, DragAccelerationIsTheCorrectedEquation15)
     // 5e-7 relative; a wrong coefficient or sign would be off by far more)
     EXPECT_FLOAT_EQ(sys.fluid.dvdt[0][0], float(-S * (3.0 + 700.0 * v) * v));
     EXPECT_EQ(sys.fluid.dvdt[0][1], 0.0);
+}
+
+namespace {
+
+// mu k^-1 = R diag(c, c/a) R^T written out, for the bedding at theta from +x.
+Eigen::Matrix2d beddedTensor(double c, double a, double theta)
+{
+    Eigen::Matrix2d R;
+    R << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+    return R * Eigen::Vector2d(c, c / a).asDiagonal() * R.transpose();
+}
+
+Eigen::Matrix2d tensorOf(double isotropic, const Deviator<2>& t)
+{
+    Eigen::Matrix2d T;
+    T << isotropic + t[0], t[1], t[1], isotropic - t[0];
+    return T;
+}
+
+// soilHalfPlane's soil bedded: every soil particle with the linear drag b (DragLaw.H).
+System<2> beddedHalfPlane(double xf, const BeddedLinearDrag& b)
+{
+    System<2> sys = soilHalfPlane(xf, 0.5);
+    for (std::size_t j = 0; j < sys.soil.size(); ++j)
+    {
+        sys.soil.dragLinear[j] = b.isotropic;
+        sys.soil.dragDeviator.push_back(Deviator<2>(b.xx, b.xy));
+    }
+    sys.fluid.use({false, true, true});
+    return sys;
+}
+
+} // namespace
+
+TEST(SoilCoupling, BeddedLinearDragIsTheRotatedTensor)
+{
+    // isotropic I + T against R diag(c, c/a) R^T, to round-off (1e-15 of c: a few operations in
+    // double); its eigenvalues c along the bedding, c/a across it; a = 1 gives c exactly and no T
+    const double c = 3000.0;
+    for (double a : {0.1, 0.25, 1.0, 4.0})
+        for (double degrees : {-180.0, -60.0, 0.0, 10.0, 30.0, 45.0, 90.0, 135.0, 180.0})
+        {
+            const double theta = degrees * M_PI / 180.0;
+            const BeddedLinearDrag b = beddedLinearDrag(c, a, theta);
+            const Eigen::Matrix2d T = tensorOf(b.isotropic, Deviator<2>(b.xx, b.xy));
+            EXPECT_LT((T - beddedTensor(c, a, theta)).norm(), 1e-15 * c / std::min(a, 1.0))
+                << "a " << a << " angle " << degrees;
+            const Eigen::Vector2d along(std::cos(theta), std::sin(theta)), across(-std::sin(theta), std::cos(theta));
+            EXPECT_LT((T * along - c * along).norm(), 1e-12 * c);
+            EXPECT_LT((T * across - (c / a) * across).norm(), 1e-12 * c / a);
+        }
+    const BeddedLinearDrag isotropic = beddedLinearDrag(c, 1.0, 0.3);
+    EXPECT_EQ(isotropic.isotropic, c);
+    EXPECT_EQ(isotropic.xx, 0.0);
+    EXPECT_EQ(isotropic.xy, 0.0);
+}
+
+TEST(SoilCoupling, UniformBeddedSoilGivesTheZoneTensor)
+{
+    // Deep inside a uniform bedded soil the Shepard-interpolated tensor is the zone's: a
+    // normalised average of one value, equal to it to the round-off of the sums (1e-13 relative:
+    // some 70 terms in double)
+    const WendlandC6<2> k(0.15);
+    const double c = 3000.0, a = 0.1, theta = 10.0 * M_PI / 180.0;
+    const BeddedLinearDrag b = beddedLinearDrag(c, a, theta);
+    auto inside = beddedHalfPlane(-1.0, b);
+    interpolateSoil(inside, k);
+    const auto& f = inside.fluid;
+    EXPECT_LT((tensorOf(f.dragLinear[0], f.dragDeviator[0]) - beddedTensor(c, a, theta)).norm(), 1e-13 * c / a);
+    EXPECT_NEAR(f.dragQuadratic[0], 700.0, 1e-9);
+    // beyond the support: no soil, no tensor
+    auto outside = beddedHalfPlane(0.31, b);
+    interpolateSoil(outside, k);
+    EXPECT_EQ(outside.fluid.dragDeviator[0], Deviator<2>::Zero());
+    // the explicit drag: -S (mu k^-1 / rho + beta |v|) v, the quadratic part isotropic; stored in
+    // single precision (Particles.H), so to float's rounding (1e-6 of the largest component)
+    inside.fluid.dvdt[0].setZero();
+    addDrag(inside);
+    const Vec<2> v = inside.fluid.v[0];
+    const double S = f.soilShepard[0];
+    const Vec<2> expected = -S * (beddedTensor(c, a, theta) / 1000.0 * v + 700.0 * v.norm() * v);
+    EXPECT_LT((f.dvdt[0].cast<double>() - expected).norm(), 1e-6 * expected.norm());
+    // the velocity along x is slowed across it too: the tensor is not diagonal at 10 degrees
+    EXPECT_GT(std::abs(f.dvdt[0][1]), 0.01 * expected.norm());
+}
+
+TEST(SoilCoupling, ExplicitDragStepLimitTakesTheLargestEigenvalue)
+{
+    // dt = C / (S ((m + |Dev|) / rho + 2 beta |v|)): m + |Dev| is mu/k across the bedding, the
+    // largest eigenvalue of mu k^-1 (anisotropy below 1); equal to round-off (1e-12 relative)
+    const WendlandC6<2> k(0.15);
+    const double c = 1e7, a = 0.25;
+    auto sys = beddedHalfPlane(-1.0, beddedLinearDrag(c, a, 0.4));
+    interpolateSoil(sys, k);
+    sys.fluid.dvdt[0].setZero();
+    TimeStepCoefficients coefficients;
+    const TimeStepChoice choice = selectTimeStep(sys, coefficients, false, true);
+    const auto& f = sys.fluid;
+    const double lambda = f.soilShepard[0] * (c / a / 1000.0 + 2.0 * 700.0 * f.v[0].norm());
+    EXPECT_STREQ(choice.limit, "drag");
+    EXPECT_NEAR(choice.dt, coefficients.drag / lambda, 1e-12 * choice.dt);
 }
 
 // Water beyond the automatic domain box escaped (through a wall, or flung out): a divergence that

@@ -60,7 +60,9 @@ std::string explainDivergence(const System<D>& sys, const Forces& forces, std::s
     for (const RatePart<D>& p : t.parts)
         (p.acceleration ? dv : drho).push_back({p.acceleration ? p.dvdt.norm() : std::abs(p.drhodt), p.label});
     const auto& f = sys.fluid;
-    if (f.use().soil) dv.push_back({dragRate(f, i) * f.v[i].norm(), "soil drag"});
+    if (f.use().soil)
+        dv.push_back(
+            {f.use().anisotropic ? dragDeceleration(f, i).norm() : dragRate(f, i) * f.v[i].norm(), "soil drag"});
     // largest first, a term that is not finite before all (NaN would break the ordering)
     const auto key = [](double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); };
     const auto byMagnitude = [&](const auto& a, const auto& b) { return key(a.first) > key(b.first); };

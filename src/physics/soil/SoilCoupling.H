@@ -7,6 +7,15 @@ Description
       acceleration, paper eq. (15) third sum with fixed soil, is  -S_a (mu/(k rho_a) + beta |v_a|) v_a.
     In a uniform soil the interpolated coefficients equal those of eq. (16) at phi_a; where zones
     meet, interpolating the coefficients keeps each zone's own law (the paper is silent there).
+
+    A bedded soil (DragLaw.H: beddedLinearDrag) has the linear coefficient mu k^-1 = m I + T, T
+    traceless: dragLinear carries m (mu/k where the soil is isotropic) and, where a zone is bedded
+    (FluidParticles::use().anisotropic), dragDeviator carries T's components, interpolated with
+    the same weights (a Shepard average of symmetric positive definite tensors is one). The drag
+    is then -Lambda_a v_a with the decay tensor
+      Lambda_a = lambda_a I + T_a,  lambda_a = S_a (m_a/rho_a + beta_a |v_a|),  T_a = S_a Dev_a / rho_a
+    (dragRate, dragDeviatorRate); the quadratic term is isotropic. Without a bedded zone the
+    deviator arrays are not allocated and no loop reads them.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -17,13 +26,13 @@ Description
 
 namespace seep {
 
-template<int D, class Kernel>
-void interpolateSoil(System<D>& sys, const Kernel& kernel)
+namespace detail {
+
+template<bool Bedded, int D, class Kernel>
+void interpolateSoilOver(System<D>& sys, const Kernel& kernel)
 {
     auto& f = sys.fluid;
     const auto& s = sys.soil;
-    if (!f.use().soil)
-        throw std::logic_error("interpolateSoil: the water's soil arrays are not in use (FluidParticles::use)");
     const double support2 = kernel.support() * kernel.support();
     const long n = long(f.size());
 
@@ -32,6 +41,7 @@ void interpolateSoil(System<D>& sys, const Kernel& kernel)
     {
         if (f.kind[i] != Kind::fluid) continue;
         double S = 0.0, sumPhi = 0.0, sumLin = 0.0, sumQuad = 0.0;
+        [[maybe_unused]] Deviator<D> sumDev = Deviator<D>::Zero();
         const Vec<D> xi = f.x[i];
         sys.soilCells.forEachCandidate(xi, [&](int j) {
             const double r2 = (xi - s.x[j]).squaredNorm();
@@ -41,6 +51,7 @@ void interpolateSoil(System<D>& sys, const Kernel& kernel)
             sumPhi += s.porosity[j] * VW;
             sumLin += s.dragLinear[j] * VW;
             sumQuad += s.dragQuadratic[j] * VW;
+            if constexpr (Bedded) sumDev += s.dragDeviator[j] * VW;
         });
         f.soilShepard[i] = S;
         if (S > 0.0)
@@ -48,21 +59,65 @@ void interpolateSoil(System<D>& sys, const Kernel& kernel)
             f.porosity[i] = sumPhi / S;
             f.dragLinear[i] = sumLin / S;
             f.dragQuadratic[i] = sumQuad / S;
+            if constexpr (Bedded) f.dragDeviator[i] = sumDev / S;
         }
         else
         {
             f.porosity[i] = 1.0;
             f.dragLinear[i] = 0.0;
             f.dragQuadratic[i] = 0.0;
+            if constexpr (Bedded) f.dragDeviator[i].setZero();
         }
     }
 }
 
-// Drag decay rate lambda_a = S_a (mu/(k rho_a) + beta |v_a|): dv_a/dt = ... - lambda_a v_a.
+} // namespace detail
+
+template<int D, class Kernel>
+void interpolateSoil(System<D>& sys, const Kernel& kernel)
+{
+    const auto& f = sys.fluid;
+    if (!f.use().soil)
+        throw std::logic_error("interpolateSoil: the water's soil arrays are not in use (FluidParticles::use)");
+    const bool bedded = !sys.soil.dragDeviator.empty();
+    if (bedded != f.use().anisotropic || (bedded && sys.soil.dragDeviator.size() != sys.soil.size()))
+        throw std::logic_error("interpolateSoil: the water's anisotropic arrays (FluidParticles::use) do not match "
+                               "the soil's dragDeviator");
+    if (bedded)
+        detail::interpolateSoilOver<true>(sys, kernel);
+    else
+        detail::interpolateSoilOver<false>(sys, kernel);
+}
+
+// Drag decay rate lambda_a = S_a (mu/(k rho_a) + beta |v_a|): dv_a/dt = ... - lambda_a v_a
+// (in a bedded soil the isotropic part of the decay tensor, mu/k then the isotropic part m_a).
 template<int D>
 inline double dragRate(const FluidParticles<D>& f, std::size_t i)
 {
     return f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] + f.dragQuadratic[i] * f.v[i].norm());
+}
+
+// The traceless part of the decay tensor, T_a = S_a Dev_a / rho_a (use().anisotropic only).
+template<int D>
+inline Deviator<D> dragDeviatorRate(const FluidParticles<D>& f, std::size_t i)
+{
+    return (f.soilShepard[i] / f.rho[i]) * f.dragDeviator[i];
+}
+
+// T u for the traceless symmetric T of components t: in 2-D T = (t_xx t_xy; t_xy -t_xx).
+template<int D>
+inline Vec<D> deviatorTimes(const Deviator<D>& t, const Vec<D>& u)
+{
+    static_assert(D == 2, "the bedded soil's drag tensor is written for 2-D");
+    return Vec<D>(t[0] * u[0] + t[1] * u[1], t[1] * u[0] - t[0] * u[1]);
+}
+
+// The drag's deceleration Lambda_a v_a (dv_a/dt = ... - Lambda_a v_a).
+template<int D>
+inline Vec<D> dragDeceleration(const FluidParticles<D>& f, std::size_t i)
+{
+    if (!f.use().anisotropic) return dragRate(f, i) * f.v[i];
+    return dragRate(f, i) * f.v[i] + deviatorTimes(dragDeviatorRate(f, i), f.v[i]);
 }
 
 template<int D>
@@ -70,6 +125,15 @@ void addDrag(System<D>& sys)
 {
     auto& f = sys.fluid;
     const long n = long(f.size());
+    if (f.use().anisotropic)
+    {
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+            if (f.kind[i] == Kind::fluid)
+                f.dvdt[i] =
+                    (f.dvdt[i].template cast<double>() - dragDeceleration(f, std::size_t(i))).template cast<float>();
+        return;
+    }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
         if (f.kind[i] == Kind::fluid)

@@ -6,7 +6,10 @@ Description
       force    C sqrt(h / max|dv_a/dt|)
       viscous  C h^2 rho0 / mu                  laminar viscosity only
       drag     C / max lambda_a,  lambda_a = S_a (mu/(k rho_a) + 2 beta |v_a|): the decay rate of the
-               explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only
+               explicit drag (d/dv of beta|v|v is 2 beta|v|); soil cases with dragIntegration explicit only.
+               In a bedded soil mu/k is the largest eigenvalue of mu k^-1, m + |Dev| (SoilCoupling.H),
+               and lambda_a the sum of the two parts' largest eigenvalues, which bounds the largest
+               eigenvalue of the drag's Jacobian S (mu k^-1 / rho + beta (|v| I + v v^T / |v|))
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -46,6 +49,7 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
     double cvMax = 0.0, aMax = 0.0, lambdaMax = 0.0, vMax = 0.0;
     long bad = -1;
     const long n = long(f.size());
+    const bool bedded = f.use().anisotropic;
 #pragma omp parallel for schedule(static) reduction(max : cvMax, aMax, lambdaMax, vMax, bad)
     for (long i = 0; i < n; ++i)
     {
@@ -59,8 +63,10 @@ TimeStepChoice selectTimeStep(const System<D>& sys, const TimeStepCoefficients& 
         aMax = std::max(aMax, a.norm());
         if (!std::isfinite(a.squaredNorm())) bad = i;
         if (sys.hasSoil() && explicitDrag)
-            lambdaMax =
-                std::max(lambdaMax, f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] + 2.0 * f.dragQuadratic[i] * speed));
+        {
+            const double linear = bedded ? f.dragLinear[i] + f.dragDeviator[i].norm() : f.dragLinear[i];
+            lambdaMax = std::max(lambdaMax, f.soilShepard[i] * (linear / f.rho[i] + 2.0 * f.dragQuadratic[i] * speed));
+        }
     }
     if (bad >= 0)
     {

@@ -19,7 +19,8 @@ Description
     for lambda dt < 1.
     With the drag integrated exactly (exactDrag; a(n) then leaves the drag out) the velocity
     update decays over its interval like the symplectic one (SymplecticIntegrator.H), and the
-    position moves by the exact displacement of that decay (decayingDisplacement).
+    position moves by the exact displacement of that decay (decayingDisplacement); in a bedded soil
+    both on the decay tensor's eigenspaces (SymplecticIntegrator.H: onDecayEigenspaces).
     Buffer particles are not integrated: they move with their imposed velocity.
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -44,6 +45,17 @@ inline Vec<D> decayingDisplacement(const Vec<D>& v, const Vec<D>& a, double lamb
     return e * v + ((tau - e) / lambda) * a;
 }
 
+// The same for the decay tensor Lambda = lambda I + T of a bedded soil: the integral of
+// e^(-Lambda t) v + Lambda^-1 (I - e^(-Lambda t)) a over [0, tau], on Lambda's two eigenspaces
+// (SymplecticIntegrator.H, onDecayEigenspaces, has the derivation).
+template<int D>
+inline Vec<D> decayingDisplacement(const Vec<D>& v, const Vec<D>& a, double lambda, const Deviator<D>& t, double tau)
+{
+    return onDecayEigenspaces(v, a, lambda, t, [tau](const Vec<D>& vs, const Vec<D>& as, double rate) {
+        return decayingDisplacement(vs, as, rate, tau);
+    });
+}
+
 template<int D>
 class VerletIntegrator
 {
@@ -61,10 +73,25 @@ public:
     // the state the step started from (n; WallContact.H reads x0, the next step v0 and rho0).
     void step(System<D>& sys, double dt, bool exactDrag)
     {
-        auto& f = sys.fluid;
+        const auto& f = sys.fluid;
         if (!f.use().lagged)
             throw std::logic_error("VerletIntegrator: the water's lagged arrays are not in use (FluidParticles::use)");
         exactDrag = exactDrag && f.use().soil; // no soil, no drag
+        if (exactDrag && f.use().anisotropic)
+            update<true>(sys, dt, true);
+        else
+            update<false>(sys, dt, exactDrag);
+        dtPrevious_ = dt;
+        ++steps_;
+        known_ = true;
+    }
+
+private:
+    // Bedded: the drag's decay a tensor (compiled apart, so that the isotropic loop is unchanged)
+    template<bool Bedded>
+    void update(System<D>& sys, double dt, bool exactDrag) const
+    {
+        auto& f = sys.fluid;
         const long n = long(f.size());
         const bool euler = !known_ || steps_ % eulerInterval_ == 0;
         const double tau = euler ? dt : dtPrevious_ + dt;
@@ -80,7 +107,14 @@ public:
             {
                 const Vec<D>& base = euler ? v : f.v0[i];
                 const Vec<D> a = f.dvdt[i].template cast<double>();
-                if (exactDrag)
+                if constexpr (Bedded)
+                {
+                    const double lambda = dragRate(f, std::size_t(i));
+                    const Deviator<D> t = dragDeviatorRate(f, std::size_t(i));
+                    f.x[i] += decayingDisplacement(v, a, lambda, t, dt);
+                    f.v[i] = decayingVelocity(base, a, lambda, t, tau);
+                }
+                else if (exactDrag)
                 {
                     const double lambda = dragRate(f, std::size_t(i));
                     f.x[i] += decayingDisplacement(v, a, lambda, dt);
@@ -107,12 +141,8 @@ public:
             f.v0[i] = v;
             f.rho0[i] = rho;
         }
-        dtPrevious_ = dt;
-        ++steps_;
-        known_ = true;
     }
 
-private:
     int eulerInterval_;
     long steps_ = 0;
     double dtPrevious_ = 0.0;
