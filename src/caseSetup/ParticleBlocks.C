@@ -127,7 +127,8 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
 {
     ParticleTable t;
     for (const auto& z : settings.zones) t.zoneNames.push_back(z.name);
-    BlockBuild build{settings, caseDir, readSpacing(d), supportLayers(settings), t, 0, readDomain(d), {}, {}, {}, {}, {}};
+    BlockBuild build{settings, caseDir, readSpacing(d), supportLayers(settings), t, 0, readDomain(d), {}, {}, {},
+                     {},       {}};
     std::vector<BlockRows> rows;
     const auto blockList = d.getDictList("blocks"); // alive to the end: build.openDicts points into it
     for (const auto& [name, b] : blockList)

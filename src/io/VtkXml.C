@@ -142,7 +142,9 @@ VtkXmlContent readVtkXml(const std::filesystem::path& file)
         const std::string element = c.xml.substr(at, c.xml.find('>', at) - at);
         const std::string name = attributeIn(element, "Name"), type = attributeIn(element, "type");
         if (attributeIn(element, "format") != "appended") throw fail("array '" + name + "' is not appended");
-        if (type != "Float64" && type != "Int64") throw fail("array '" + name + "' has type " + type);
+        if (type != "Float64" && type != "Int64" && type != "UInt8")
+            throw fail("array '" + name + "' has type " + type);
+        const std::size_t width = type == "UInt8" ? 1 : 8;
         const std::string comps = attributeIn(element, "NumberOfComponents");
         std::string offsetText = attributeIn(element, "offset"); // padded with spaces (by VTK too)
         offsetText.erase(offsetText.find_last_not_of(' ') + 1);
@@ -183,13 +185,15 @@ VtkXmlContent readVtkXml(const std::filesystem::path& file)
                 throw fail("array '" + name + "': a zlib block does not decompress (damaged file)");
             p += sizes[b];
         }
-        if (raw.size() % 8 != 0) throw fail("array '" + name + "' is not a whole number of values");
+        if (raw.size() % width != 0) throw fail("array '" + name + "' is not a whole number of values");
         std::vector<double>& values = c.arrays[name];
-        values.resize(raw.size() / 8);
+        values.resize(raw.size() / width);
         for (std::size_t k = 0; k < values.size(); ++k)
         {
             if (type == "Float64")
                 std::memcpy(&values[k], raw.data() + 8 * k, 8);
+            else if (type == "UInt8")
+                values[k] = double(raw[k]);
             else
             {
                 std::int64_t v;

@@ -18,7 +18,7 @@ Description
 
 namespace seep {
 
-// One DataArray of the appended section: its type ("Float64", "Int64"), name, components, tuples,
+// One DataArray of the appended section: its type ("Float64", "Int64", "UInt8"), name, components, tuples,
 // and fill(first, count, out) that puts the bytes of tuples [first, first + count) into out.
 struct VtkXmlArray
 {

@@ -10,7 +10,7 @@ namespace seep {
 
 namespace {
 
-// OpenFOAM's probes layout: columns left-aligned, width precision + 7 (docs/model.md 6)
+// OpenFOAM's probes layout: columns left-aligned, width precision + 7 (docs/model.md 7)
 constexpr int precision = 6;
 constexpr int width = precision + 7;
 

@@ -2,7 +2,7 @@
 Description
     `type probes;` SPH-interpolated p and U, and the total head h = y + p/(rho0 g), at fixed
     points, in OpenFOAM's probes layout: postProcessing/<name>/<startTime>/p, .../U and .../h
-    (docs/model.md section 6). A probe in a dry spot (PointSample::wet) reports the air's gauge
+    (docs/model.md section 7). A probe in a dry spot (PointSample::wet) reports the air's gauge
     pressure 0, velocity (0 0 0) and head nan (there is no water to have one). Probes beside
     or below every particle are refused before the run, probes above them all are warned of.
 

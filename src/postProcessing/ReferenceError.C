@@ -20,9 +20,31 @@ ReferenceError<2>::ReferenceError(const FunctionObjectArgs<2>& a)
     if (columns < 1) d.fail("columns", "columns must be at least 1");
     threshold_ = d.getOrDefault<double>("threshold", 0.5);
     if (!(threshold_ > 0.0 && threshold_ < 1.0)) d.fail("threshold", "threshold must lie between 0 and 1");
+    const auto dir = caseDir / "postProcessing/seepPotentialFoam";
+    if (std::filesystem::exists(dir / "head.vtu"))
+    {
+        try
+        {
+            mesh_ = readMeshSolutionFile(dir / "head.vtu");
+        }
+        catch (const std::runtime_error& e)
+        {
+            d.fail("type", e.what());
+        }
+        // columns over the soil where the reference's free surface lies
+        base_ = mesh_->lower[1];
+        const double x0 = mesh_->lower[0], L = mesh_->upper[0] - x0;
+        for (int c = 0; c < columns; ++c)
+        {
+            const double x = x0 + (c + 0.5) * L / columns;
+            if (std::isfinite(mesh_->surfaceAt(x))) xs_.push_back(x);
+        }
+        if (xs_.empty()) d.fail("type", (dir / "head.vtu").string() + " has no free surface to compare with");
+        return;
+    }
     try
     {
-        reference_ = readSteadySolutionFile(caseDir / "postProcessing/seepPotentialFoam/head.vti");
+        reference_ = readSteadySolutionFile(dir / "head.vti");
     }
     catch (const std::runtime_error& e)
     {
@@ -39,6 +61,37 @@ SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, referenceError, makeFu
 template<>
 ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEvaluator<2>& kernel) const
 {
+    if (mesh_)
+    {
+        const MeshSolution& m = *mesh_;
+        const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, base_, sys.domainMax[1], threshold_);
+        ReferenceDistance r;
+        for (std::size_t c = 0; c < xs_.size(); ++c)
+        {
+            const double e = (std::isfinite(ys[c]) ? ys[c] : base_) - m.surfaceAt(xs_[c]);
+            r.surfaceRMS += e * e;
+            r.surfaceMean += e;
+            r.surfaceMax = std::max(r.surfaceMax, std::abs(e));
+        }
+        r.surfaceRMS = std::sqrt(r.surfaceRMS / double(xs_.size()));
+        r.surfaceMean /= double(xs_.size());
+        r.faceError = std::nan("");
+        const auto& f = sys.fluid;
+        const double rhoG = sys.constants.eos.rho0 * sys.gravity();
+        double sum = 0.0;
+        long count = 0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+        {
+            if (f.kind[i] != Kind::fluid) continue;
+            const double psi = m.pressureHeadAt({f.x[i][0], f.x[i][1]});
+            if (!(psi > 0.0)) continue;
+            const double e = f.p[i] / rhoG - psi;
+            sum += e * e;
+            ++count;
+        }
+        r.headRMS = count ? std::sqrt(sum / double(count)) : std::nan("");
+        return r;
+    }
     const SteadySolution& s = reference_.solution;
     const double x0 = reference_.x0, y0 = reference_.y0, L = s.nx * s.hx;
     const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, y0, sys.domainMax[1], threshold_);
@@ -81,7 +134,11 @@ void ReferenceError<2>::write(double time, const System<2>& sys, const RateEvalu
 {
     const ReferenceDistance r = distance(sys, kernel);
     std::ostringstream line;
-    if (!out_.started())
+    if (!out_.started() && mesh_)
+        line << "# distance from seepPotentialFoam's steady solution (finite elements, " << mesh_->triangles.size()
+             << " triangles), in m\n"
+             << "# Time surfaceRMS surfaceMax surfaceMean faceError headRMS\n";
+    else if (!out_.started())
     {
         const SteadySolution& s = reference_.solution;
         line << "# distance from seepPotentialFoam's steady solution (" << s.nx << " x " << s.ny

@@ -1,17 +1,21 @@
 /*---------------------------------------------------------------------------*\
 Description
     `type referenceError;` how far the run is from seepPotentialFoam's steady solution of the
-    same case (postProcessing/seepPotentialFoam/head.vti, which must exist): at each write, one
-    line of postProcessing/<name>/<startTime>/referenceError.dat with, in metres,
+    same case (postProcessing/seepPotentialFoam/head.vtu of the finite element method, or
+    head.vti of a grid method; one must exist): at each write, one line of
+    postProcessing/<name>/<startTime>/referenceError.dat with, in metres,
 
         surfaceRMS, surfaceMax  the free surface (water Shepard sum 0.5, as freeSurface) against
-                                the reference on `columns` columns evenly over the soil block
-                                (default 100; a dry column counts as a surface on the base)
+                                the reference on `columns` columns evenly over the soil (default
+                                100; a dry column counts as a surface on the base); with the
+                                finite element solution, over the columns its free surface
+                                crosses (not those where the soil lies under open water)
         surfaceMean             the mean signed difference (negative: the run's surface is low)
         faceError               the same difference in the column half a spacing inside the
-                                seepage face (the run's exit point, next to the reference's)
+                                seepage face (the run's exit point, next to the reference's);
+                                nan with the finite element solution (a face may slope)
         headRMS                 the pore pressure head p/(rho0 g) of the water particles in the
-                                soil block below the reference surface against the reference's
+                                soil below the reference surface against the reference's
 
     The convergence scripts (etc/RunFunctions: sphConvergence) read this file.
 
@@ -21,7 +25,10 @@ Usage
 #pragma once
 
 #include "FunctionObject.H"
+#include "MeshSolutionFile.H"
 #include "SteadySolutionFile.H"
+
+#include <optional>
 
 #include "TimeSeriesFile.H"
 
@@ -42,8 +49,10 @@ public:
     ReferenceDistance distance(const System<D>& sys, const RateEvaluator<D>& kernel) const;
 
 private:
-    SteadySolutionFile reference_;
-    std::vector<double> xs_; // columns, case coordinates
+    SteadySolutionFile reference_;     // a grid method's solution, or
+    std::optional<MeshSolution> mesh_; // the finite element one
+    double base_ = 0.0;                // the lowest soil: a dry column's surface
+    std::vector<double> xs_;           // columns, case coordinates
     double threshold_ = 0.5;
     TimeSeriesFile out_;
 };

@@ -131,8 +131,18 @@ public:
                 if (c == '(' || c == ')') c = ' ';
             std::istringstream s(line);
             std::vector<double> row;
-            double v;
-            while (s >> v) row.push_back(v);
+            std::string word; // read as words: streams stop at "nan", std::stod takes it
+            while (s >> word)
+            {
+                try
+                {
+                    row.push_back(std::stod(word));
+                }
+                catch (const std::exception&)
+                {
+                    break;
+                }
+            }
             if (!row.empty()) rows.push_back(row);
         }
         return rows;

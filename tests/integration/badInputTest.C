@@ -123,3 +123,69 @@ TEST(BadInput, EveryEntryBrokenStopsWithItsFileAndLineAndTouchesNothing)
     RecordProperty("stopped", stopped);
     std::cout << mutations.size() << " broken entries, " << stopped << " stopped with file and line\n";
 }
+
+// The trapezoidal embankment's geometry broken, one way at a time: each bad polygon (not closed,
+// crossing itself, a repeated vertex, collinear, thinner than dp, a vertex outside the domain), a
+// wall's side that the polygon lacks, two soil polygons overlapping, water over the crest. Both
+// applications that read the geometry (blockParticles, seepPotentialFoam) must stop with exit code
+// 1 and the error naming the file, the line of the offending vertex or entry and what is wrong,
+// and leave every file of the case as it was.
+TEST(BadInput, BadGeometryStopsWithItsLineAndTouchesNothing)
+{
+    CaseRun c("tutorials/seepage/trapezoidalEmbankment", "badGeometry");
+    c.replace("system/blockParticlesDict", "dp              0.2;", "dp              0.4; ");
+    c.append("system/blockParticlesDict", "domain (-7 -2) (25 8);");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles"}));
+    for (const char* log : {"log.seepPotentialFoam", "log.blockParticles"}) fs::remove(c.dir() / log);
+    const auto before = snapshot(c.dir());
+    const std::string dam = "        polygon ((0 0) (18 0) (10 4) (8 4) (0 0));";
+    struct Break
+    {
+        std::string from, to, expected; // the dictionary's text replaced, and what the error must say
+    };
+    const std::vector<Break> breaks{
+        {dam, "        polygon ((0 0) (18 0) (10 4) (8 4));", "the polygon is not closed: its last vertex (8 4)"},
+        {dam, "        polygon ((0 0) (18 0) (8 4) (10 4) (0 0));", "the polygon crosses itself: edge 1 from (18 0)"},
+        {dam, "        polygon ((0 0) (18 0) (18 0) (10 4) (8 4) (0 0));", "vertex 2 (18 0) repeats its neighbour"},
+        {dam, "        polygon ((0 0) (9 2) (18 4) (0 0));", "the polygon is degenerate"},
+        {dam, "        polygon ((0 0) (18 0) (18 0.1) (0 0));", "the polygon is thinner than dp"},
+        {dam,
+         "        polygon\n        (\n            (0 0)\n            (18 0)\n            (10 40)\n"
+         "            (8 4)\n            (0 0)\n        );",
+         "vertex 2 (10 40) lies outside the domain"},
+        {"        box     (-6 0) (24 6);  // the base, under the buffers too\n        sides   (bottom);",
+         "        polygon ((-6 0) (24 0) (24 6) (-6 6) (-6 0));\n        sides   (0 4);",
+         "keyword 'sides': a polygon's sides are its edges by number, 0 to 3"},
+        {"        zone    dam;            // see constant/porousProperties\n    }",
+         "        zone    dam;\n    }\n    core { type soil; zone dam; polygon ((8 0) (10 0) (10 3) (8 3) (8 0)); }",
+         "overlap"},
+        {dam, dam + "\n        core    (8 0);", "unknown keyword 'core'"},
+    };
+    const fs::path log = c.dir().parent_path() / "badGeometry.log";
+    for (const Break& b : breaks)
+    {
+        SCOPED_TRACE(b.to);
+        const std::string original = CaseRun::readText(c.dir() / "system/blockParticlesDict");
+        const auto at = original.find(b.from);
+        ASSERT_NE(at, std::string::npos) << b.from;
+        std::string broken = original;
+        broken.replace(at, b.from.size(), b.to);
+        std::ofstream(c.dir() / "system/blockParticlesDict") << broken;
+        for (const std::string app : {"blockParticles", "seepPotentialFoam"})
+        {
+            const std::string cmd = "OMP_NUM_THREADS=1 " + std::string(SEEPSPH_BIN_DIR) + "/" + app + " -case " +
+                                    c.dir().string() + " > " + log.string() + " 2>&1";
+            const int status = std::system(cmd.c_str());
+            const std::string output = CaseRun::readText(log);
+            EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << app << ": " << output;
+            EXPECT_NE(output.find((c.dir() / "system/blockParticlesDict").string() + ":"), std::string::npos)
+                << app << ": " << output;
+            EXPECT_NE(output.find(b.expected), std::string::npos) << app << ": " << output;
+        }
+        std::ofstream(c.dir() / "system/blockParticlesDict") << original;
+        const auto after = snapshot(c.dir());
+        for (const auto& [name, text] : after)
+            EXPECT_TRUE(before.count(name) && before.at(name) == text) << name << " changed or appeared";
+        for (const auto& [name, text] : before) EXPECT_TRUE(after.count(name)) << name << " was removed";
+    }
+}

@@ -4,17 +4,20 @@
 #include "Dictionary.H"
 #include "ParticleBlocks.H"
 
+#include "CaseSteadyDomain.H"
+
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace seep {
 
-SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
+namespace {
+
+// The rectangle of the grid methods: one box of soil between an inlet and an outlet.
+void readRectangle(const Dictionary& blocks, const CaseSettings& settings, const ParticleBlocks& pb, SeepageCase& c)
 {
-    const CaseSettings settings = readCaseSettings(caseDir);
-    const Dictionary blocks = Dictionary::readFile(caseDir / "system/blockParticlesDict");
-    const ParticleBlocks pb = readParticleBlocks(blocks, settings);
     const std::vector<SoilBlock> soil = readSoilBlocks(blocks, settings);
-    SeepageCase c;
     // an error about one block points at its entry `keyword`
     auto failIn = [&](const std::string& block, const std::string& keyword, const std::string& message) {
         for (const auto& [name, b] : blocks.getDictList("blocks"))
@@ -23,9 +26,10 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     };
 
     if (soil.size() != 1)
-        blocks.fail("blocks", "seepPotentialFoam solves one rectangular soil block between an inlet and an "
-                              "outlet; this case has " +
-                                  std::to_string(soil.size()) + " soil blocks");
+        blocks.fail("blocks",
+                    "seepPotentialFoam's grid methods (trialSurface, Baiocchi) solve one rectangular soil block "
+                    "between an inlet and an outlet (method finiteElement solves any case); this case has " +
+                        std::to_string(soil.size()) + " soil blocks");
     const SoilBlock& dam = soil.front();
     if (!dam.region.isBox())
         failIn(dam.name, "polygon",
@@ -73,36 +77,87 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
                    std::to_string(dam.box.upper[1]) + "): seepPotentialFoam solves seepage, not overflow");
 
     const SoilZone* zone = dam.zone;
-    c.rho0 = settings.constants.eos.rho0;
-    c.g = settings.g.norm();
     const double g = c.g, nu = settings.constants.mu / settings.constants.eos.rho0;
     p.law.K = g / (nu / zone->permeability); // K = k g / nu
     p.law.b = zone->drag.quadratic / g;      // i = q/K + (beta/g)|q| q: docs/model.md section 2
     c.lawName = zone->law;
+}
 
+// system/seepPotentialDict, if the case has one (read into d).
+void readControls(const std::filesystem::path& caseDir, SeepageCase& c, std::optional<Dictionary>& controls)
+{
     const auto controlsFile = caseDir / "system/seepPotentialDict";
-    if (std::filesystem::exists(controlsFile))
+    if (!std::filesystem::exists(controlsFile)) return;
+    controls = Dictionary::readFile(controlsFile);
+    const Dictionary& d = *controls;
+    d.checkKeywords({"cells", "method", "meshSize", "tolerance", "maxIterations"});
+    c.method = d.getWordOrDefault("method", {"finiteElement", "trialSurface", "Baiocchi"}, "finiteElement");
+    if (c.finiteElement())
     {
-        const Dictionary d = Dictionary::readFile(controlsFile);
-        d.checkKeywords({"cells", "method", "tolerance", "maxIterations"});
         if (d.found("cells"))
+            d.fail("cells", "cells sets the grid of trialSurface and Baiocchi; finiteElement takes meshSize");
+        if (d.found("meshSize"))
         {
-            const auto cells = d.getNumbers("cells", 2);
-            c.nx = int(cells[0]);
-            c.ny = int(cells[1]);
-            if (cells[0] != c.nx || cells[1] != c.ny || c.nx < 4 || c.ny < 4)
-                d.fail("cells", "cells takes two whole numbers of at least 4: cells (nx ny);");
+            c.domain.meshSize = d.get<double>("meshSize");
+            if (!(c.domain.meshSize > 0.0)) d.fail("meshSize", "meshSize is an element's edge length: positive, in m");
         }
-        c.method = d.getWordOrDefault("method", {"trialSurface", "Baiocchi"}, "trialSurface");
-        c.iteration.tolerance = d.getOrDefault<double>("tolerance", c.iteration.tolerance);
-        if (!(c.iteration.tolerance > 0.0 && c.iteration.tolerance < 1e-2))
-            d.fail("tolerance", "tolerance is a small positive number (relative to H1), e.g. 1e-8");
-        c.iteration.maxIterations = d.getOrDefault<int>("maxIterations", c.iteration.maxIterations);
-        if (c.iteration.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
-        if (c.method == "Baiocchi" && !p.law.linear())
-            d.fail("method", "Baiocchi's transformation holds for the Darcy law only; zone '" + c.zoneName +
-                                 "' uses the Ergun law (use trialSurface)");
+        c.control.tolerance = d.getOrDefault<double>("tolerance", c.control.tolerance);
+        if (!(c.control.tolerance > 0.0 && c.control.tolerance < 1e-2))
+            d.fail("tolerance", "tolerance is a small positive number (a flow relative to K H), e.g. 1e-10");
+        c.control.maxIterations = d.getOrDefault<int>("maxIterations", c.control.maxIterations);
+        if (c.control.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
+        return;
     }
+    if (d.found("meshSize"))
+        d.fail("meshSize", "meshSize sets the elements of finiteElement; " + c.method + " takes cells");
+    if (d.found("cells"))
+    {
+        const auto cells = d.getNumbers("cells", 2);
+        c.nx = int(cells[0]);
+        c.ny = int(cells[1]);
+        if (cells[0] != c.nx || cells[1] != c.ny || c.nx < 4 || c.ny < 4)
+            d.fail("cells", "cells takes two whole numbers of at least 4: cells (nx ny);");
+    }
+    c.iteration.tolerance = d.getOrDefault<double>("tolerance", c.iteration.tolerance);
+    if (!(c.iteration.tolerance > 0.0 && c.iteration.tolerance < 1e-2))
+        d.fail("tolerance", "tolerance is a small positive number (relative to H1), e.g. 1e-8");
+    c.iteration.maxIterations = d.getOrDefault<int>("maxIterations", c.iteration.maxIterations);
+    if (c.iteration.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
+}
+
+// The soil's height: the default element size is a 40th of it.
+double soilHeight(const SteadyDomain& domain)
+{
+    double lo = 1e300, hi = -1e300;
+    for (const SteadyZone& z : domain.zones)
+        for (const Point2& p : z.polygon) lo = std::min(lo, p[1]), hi = std::max(hi, p[1]);
+    return hi - lo;
+}
+
+} // namespace
+
+SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
+{
+    const CaseSettings settings = readCaseSettings(caseDir);
+    const Dictionary blocks = Dictionary::readFile(caseDir / "system/blockParticlesDict");
+    const ParticleBlocks pb = readParticleBlocks(blocks, settings);
+    SeepageCase c;
+    c.domain.meshSize = 0.0;
+    std::optional<Dictionary> controls;
+    readControls(caseDir, c, controls);
+    c.rho0 = settings.constants.eos.rho0;
+    c.g = settings.g.norm();
+    if (c.finiteElement())
+    {
+        const double meshSize = c.domain.meshSize;
+        c.domain = readSteadyDomain(blocks, settings, meshSize > 0.0 ? meshSize : 1.0);
+        if (!(meshSize > 0.0)) c.domain.meshSize = soilHeight(c.domain) / 40.0;
+        return c;
+    }
+    readRectangle(blocks, settings, pb, c);
+    if (c.method == "Baiocchi" && !c.problem.law.linear())
+        controls->fail("method", "Baiocchi's transformation holds for the Darcy law only; zone '" + c.zoneName +
+                                     "' uses the Ergun law (use trialSurface)");
     return c;
 }
 

@@ -1,16 +1,22 @@
 /*---------------------------------------------------------------------------*\
 Description
-    What seepPotentialFoam reads from a case: the dam geometry and soil from the same dictionaries
+    What seepPotentialFoam reads from a case: the geometry and soils from the same dictionaries
     that blockParticles and seepSphFoam read (system/blockParticlesDict, constant/porousProperties,
     constant/transportProperties, constant/g), and its own controls from system/seepPotentialDict
     (optional):
-      cells          (nx ny);        grid over the soil block's width and the upstream depth H1
-      method         trialSurface;   trialSurface (any law) | Baiocchi (Darcy law only)
-      tolerance      1e-8;           surface change per iteration, relative to H1
-      maxIterations  20000;          per trial exit point
+      method         finiteElement;  finiteElement (any case: polygons, zones, drains, walls) |
+                                     trialSurface (one rectangular soil block, any law) |
+                                     Baiocchi (the same, Darcy law only)
+      meshSize       0.25;           finiteElement: element edge length [m] (default: the soil's
+                                     height over 40)
+      cells          (nx ny);        trialSurface, Baiocchi: grid over the block's width and H1
+      tolerance      1e-8;           trialSurface: surface change per iteration, relative to H1;
+                                     finiteElement: largest nodal flow residual over K H
+      maxIterations  20000;          per trial exit point (trialSurface); Newton steps (finiteElement)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "FiniteElementSeepage.H"
 #include "MappedFreeSurfaceSolver.H"
 #include "SeepageProblem.H"
 
@@ -21,13 +27,18 @@ namespace seep {
 
 struct SeepageCase
 {
+    // finiteElement: the case's cross-section as it is
+    SteadyDomain domain;
+    FiniteElementControl control;
+    bool finiteElement() const { return method == "finiteElement"; }
+    // trialSurface, Baiocchi: one rectangular block
     SeepageProblem problem;
     double x0 = 0, y0 = 0; // the soil block's upstream face and base in case coordinates
     double top = 0;        // the block's top above its base
     std::string zoneName, lawName;
     double rho0 = 1000.0, g = 9.81; // for the pressure written to head.vti
     int nx = 40, ny = 80;
-    std::string method = "trialSurface";
+    std::string method = "finiteElement";
     FreeSurfaceIteration iteration;
 };
 

@@ -1,7 +1,8 @@
-// seepPotentialFoam: the steady state of free-surface seepage through a rectangular dam, on a grid,
-// in seconds (the name after OpenFOAM's potentialFoam). Reads the case seepSphFoam runs and writes
-// the free surface, exit point, discharge and head field to postProcessing/seepPotentialFoam/:
-// the answer for a user who needs only the steady state, and the reference for the SPH run.
+// seepPotentialFoam: the steady state of free-surface seepage through the case's cross-section, in
+// seconds (the name after OpenFOAM's potentialFoam): by finite elements for any case, or on a grid
+// for one rectangular dam. Reads the case seepSphFoam runs and writes the free surface, the flows,
+// exit point and head field to postProcessing/seepPotentialFoam/: the answer for a user who needs
+// only the steady state, and the reference for the SPH run.
 #include "Arguments.H"
 #include "BaiocchiSolver.H"
 #include "MappedFreeSurfaceSolver.H"
@@ -15,9 +16,42 @@ using namespace seep;
 
 namespace {
 
+// Any cross-section: finite elements (FiniteElementSeepage.H).
+int runFiniteElement(const Arguments& args, SeepageCase& c)
+{
+    const SteadyDomain& d = c.domain;
+    std::cout << "Cross-section of " << d.zones.size() << " soil zone(s), " << d.walls.size() << " wall(s), "
+              << d.drains.size() << " drain(s), " << d.reservoirs.size() << " reservoir(s)\n";
+    for (const SteadyZone& z : d.zones)
+        std::cout << "  zone " << z.name << ": K = " << z.Kmajor << " m/s" << (z.b > 0.0 ? " (Forchheimer b = " : "")
+                  << (z.b > 0.0 ? std::to_string(z.b) + " s2/m2)" : "") << "\n";
+    for (const SteadyReservoir& r : d.reservoirs)
+        std::cout << "  reservoir " << r.name << ": level " << r.level << " m\n";
+    std::cout << "Method finiteElement, elements of " << d.meshSize << " m\n\n";
+    c.control.log = &std::cout;
+    const auto t0 = std::chrono::steady_clock::now();
+    const FiniteElementSolution s = solveFiniteElementSeepage(d, c.control);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "\nMesh: " << s.nodes.size() << " nodes, " << s.triangles.size() << " triangles\n"
+              << "Discharge " << s.flows.inflow() << " m2/s per unit width\n";
+    for (std::size_t r = 0; r < d.reservoirs.size(); ++r)
+        std::cout << "  into the soil from " << d.reservoirs[r].name << ": " << s.flows.reservoirInflow[r] << "\n";
+    for (std::size_t k = 0; k < d.drains.size(); ++k)
+        std::cout << "  into drain " << d.drains[k].name << ": " << s.flows.drainOutflow[k] << "\n";
+    std::cout << "  out of the seepage faces: " << s.flows.seepageFaceOutflow << "\n"
+              << "  imbalance " << s.flows.imbalance << "\n"
+              << "Solved in " << seconds << " s (" << s.iterations << " iterations)\n";
+    const auto dir = args.caseDir / "postProcessing/seepPotentialFoam";
+    writeFiniteElementSolution(dir, c, s, seconds);
+    std::cout << "Written " << dir.string()
+              << "/{freeSurface.xy, seepage.dat, head.vtu, flowNet.dat, boundary.xy}\n\nEnd\n";
+    return 0;
+}
+
 int run(const Arguments& args)
 {
-    const SeepageCase c = readSeepageCase(args.caseDir);
+    SeepageCase c = readSeepageCase(args.caseDir);
+    if (c.finiteElement()) return runFiniteElement(args, c);
     const SeepageProblem& p = c.problem;
     std::cout << "Soil block of zone '" << c.zoneName << "' (" << c.lawName << " law, K = " << p.law.K
               << " m/s): L = " << p.L << " m, H1 = " << p.H1 << " m, H2 = " << p.H2 << " m\n"
@@ -46,7 +80,7 @@ int run(const Arguments& args)
 int main(int argc, char** argv)
 {
     return runApplicationMain(argc, argv, "seepPotentialFoam",
-                              "Solves the steady free-surface seepage through the case's soil block\n"
-                              "(Darcy or Ergun law) on a grid and writes postProcessing/seepPotentialFoam/.",
+                              "Solves the steady free-surface seepage through the case's soil (Darcy or\n"
+                              "Ergun law) and writes postProcessing/seepPotentialFoam/.",
                               run, "Nothing was written.");
 }

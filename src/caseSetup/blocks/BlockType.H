@@ -34,6 +34,7 @@ See also
 #include "ParticleTable.H"
 #include "Region.H"
 #include "RunTimeSelectionTable.H"
+#include "SteadyDomain.H"
 
 #include <filesystem>
 #include <memory>
@@ -82,6 +83,21 @@ struct BlockBuild
     double waterMass() const { return settings.constants.eos.rho0 * dp * dp; }
 };
 
+// What the blocks of one dictionary tell seepPotentialFoam (CaseSteadyDomain.H): the soil zones,
+// walls, drains and reservoirs of the cross-section, and the regions that open water cannot fill.
+struct SteadyBuild
+{
+    const CaseSettings& settings;
+    double dp;
+    int support;
+    SteadyDomain& domain;
+    std::optional<Box2> box;              // system/blockParticlesDict's domain, if it has one
+    std::vector<Region> solid;            // soil, walls and drains: not open water
+    std::vector<Region> soil;             // the zones' regions, as domain.zones
+    std::vector<OpenBoundary> reservoirs; // the open boundaries behind domain.reservoirs, in order
+    std::vector<const Dictionary*> reservoirDicts;
+};
+
 class BlockType
 {
 public:
@@ -102,6 +118,9 @@ public:
     {
         return nullptr;
     }
+    // What the block is in the steady problem (a zone, a wall, a drain, a reservoir); nothing by
+    // default (water blocks: the steady solution fills the soil itself).
+    virtual void steady(const std::string&, const Dictionary&, SteadyBuild&) const {}
 };
 
 using BlockTypeTable = RunTimeSelectionTable<BlockType>;

@@ -74,6 +74,14 @@ public:
     {
         return std::make_shared<DrainCondition>(name, readRegion(b, dp, std::nullopt));
     }
+
+    void steady(const std::string& name, const Dictionary& b, SteadyBuild& build) const override
+    {
+        b.checkKeywords({"type", "box", "polygon"});
+        const Region region = readRegion(b, build.dp, build.box);
+        build.domain.drains.push_back({name, region.vertices()});
+        build.solid.push_back(region);
+    }
 };
 
 } // namespace

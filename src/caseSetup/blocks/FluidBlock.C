@@ -3,8 +3,10 @@ Description
     `type fluid;` water on the dp lattice of a box or a polygon (blocks/Region.H), at rest in
     hydrostatic state below its free surface `level` (default the region's top) with an initial
     velocity U, or, with
-    `surface seepPotentialFoam;`, the water of the steady seepage solution in the box: below its
-    free surface, with its pore pressure and Darcy velocity (run seepPotentialFoam first).
+    `surface seepPotentialFoam;`, the water of the steady seepage solution in the region: below
+    its free surface, with its pore pressure and Darcy velocity (run seepPotentialFoam first; the
+    finite element solution head.vtu fills any region over the soil, a grid method's head.vti a
+    box over its rectangular block).
 
 Usage
     reservoir { type fluid; box (-7 0) (0 10); level 10; U (0 0); }
@@ -12,6 +14,7 @@ Usage
     dam       { type fluid; box (0 0) (5 10); surface seepPotentialFoam; }
 \*---------------------------------------------------------------------------*/
 #include "BlockType.H"
+#include "MeshSolutionFile.H"
 #include "SteadySolutionFile.H"
 
 #include <memory>
@@ -77,6 +80,42 @@ void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& bui
         }
 }
 
+// The same from the finite element solution (postProcessing/seepPotentialFoam/head.vtu): the
+// lattice points of the region inside the meshed soil where the steady pressure head is positive.
+void addMeshSeepageWater(const Dictionary& b, const Region& region, BlockBuild& build)
+{
+    b.getWord("surface", {"seepPotentialFoam"});
+    if (b.found("level") || b.found("U"))
+        b.fail(b.found("level") ? "level" : "U",
+               "a block filled from the steady seepage solution (surface seepPotentialFoam) takes its level and U "
+               "from it: remove this entry");
+    MeshSolution s;
+    try
+    {
+        s = readMeshSolutionFile(build.caseDir / "postProcessing/seepPotentialFoam/head.vtu");
+    }
+    catch (const std::runtime_error& e)
+    {
+        b.fail("surface", e.what());
+    }
+    const auto& eos = build.settings.constants.eos;
+    const double g = build.settings.g.norm(), dp = build.dp;
+    long filled = 0;
+    for (const Point2& x : region.lattice(dp))
+    {
+        if (build.drained(x)) continue;
+        const double psi = s.pressureHeadAt(x);
+        if (!(psi > 0.0)) continue; // dry, or outside the soil
+        const double p = eos.rho0 * g * psi;
+        const Point2 q = s.velocityAt(x);
+        build.add({x[0], x[1], 0.0}, {q[0], q[1], 0.0}, p, eos.density(p), eos.rho0 * dp * dp, 1.0, Kind::fluid);
+        ++filled;
+    }
+    if (filled == 0)
+        b.fail(region.key, "no point of the block lies in the wet soil of the steady solution "
+                           "(postProcessing/seepPotentialFoam/head.vtu): draw it over the soil below the free surface");
+}
+
 class FluidBlock final : public BlockType
 {
 public:
@@ -91,9 +130,15 @@ public:
         warnIfUnresolved(b, name, "its water", region, dp, build.support);
         if (b.found("surface"))
         {
+            if (std::filesystem::exists(build.caseDir / "postProcessing/seepPotentialFoam/head.vtu"))
+            {
+                addMeshSeepageWater(b, region, build);
+                return;
+            }
             if (!region.isBox())
-                b.fail("surface", "a block filled from the steady seepage solution (surface seepPotentialFoam) "
-                                  "takes a box over the soil block that seepPotentialFoam solved");
+                b.fail("surface", "a polygon filled from the steady seepage solution (surface seepPotentialFoam) "
+                                  "needs seepPotentialFoam's finiteElement method (head.vtu); the grid methods' "
+                                  "head.vti takes a box over the soil block they solved");
             addSteadySeepageWater(b, region.bounds, build);
             return;
         }

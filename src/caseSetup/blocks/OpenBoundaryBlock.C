@@ -79,6 +79,15 @@ public:
         return std::make_shared<OpenBoundaryCondition<2>>(*boundary(name, b, dp, support));
     }
 
+    // A reservoir at the level the run starts from (a levelTable's first).
+    void steady(const std::string& name, const Dictionary& b, SteadyBuild& build) const override
+    {
+        const OpenBoundary o = *boundary(name, b, build.dp, build.support);
+        build.domain.reservoirs.push_back({name, o.level});
+        build.reservoirs.push_back(o);
+        build.reservoirDicts.push_back(&b);
+    }
+
     void generate(const std::string& name, const Dictionary& b, BlockBuild& build) const override
     {
         const double dp = build.dp;

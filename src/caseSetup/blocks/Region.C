@@ -82,7 +82,7 @@ std::vector<Vertex> readVertices(const Dictionary& b)
 
 // The checks of a polygon as written (closed, simple, with area), then counterclockwise without
 // the repeated vertex.
-Region polygonRegion(const Dictionary& b, double dp, const std::optional<Box2>& domain)
+Region readPolygon(const Dictionary& b, double dp, const std::optional<Box2>& domain)
 {
     const std::string file = b.entry("polygon").where.file;
     std::vector<Vertex> v = readVertices(b);
@@ -161,23 +161,10 @@ Region polygonRegion(const Dictionary& b, double dp, const std::optional<Box2>& 
         }
     }
 
-    Region r;
-    r.key = "polygon";
+    Region r = polygonRegion(ring);
+    r.lines.clear();
     for (const Vertex& w : v) r.lines.push_back(w.line);
-    if (twiceSignedArea(ring) < 0.0)
-    {
-        std::reverse(ring.begin(), ring.end());
-        std::reverse(r.lines.begin(), r.lines.end());
-        r.reversed = true;
-    }
-    r.ring = ring;
-    r.bounds.lower = r.bounds.upper = ring[0];
-    for (const Point2& p : ring)
-        for (int d = 0; d < 2; ++d)
-        {
-            r.bounds.lower[d] = std::min(r.bounds.lower[d], p[d]);
-            r.bounds.upper[d] = std::max(r.bounds.upper[d], p[d]);
-        }
+    if (r.reversed) std::reverse(r.lines.begin(), r.lines.end());
     if (!r.hasPartThickerThan(dp))
         b.fail("polygon", "the polygon is thinner than dp (" + std::to_string(dp) +
                               ") everywhere: no part of it holds a particle's cell; widen it or refine dp");
@@ -201,12 +188,44 @@ void warnIfUnresolved(const Dictionary& b, const std::string& name, const std::s
     b.warn("polygon", m.str());
 }
 
+Region polygonRegion(std::vector<Point2> ring)
+{
+    Region r;
+    r.key = "polygon";
+    if (twiceSignedArea(ring) < 0.0)
+    {
+        std::reverse(ring.begin(), ring.end());
+        r.reversed = true;
+    }
+    r.lines.assign(ring.size(), 0);
+    r.bounds.lower = r.bounds.upper = ring[0];
+    for (const Point2& p : ring)
+        for (int d = 0; d < 2; ++d)
+        {
+            r.bounds.lower[d] = std::min(r.bounds.lower[d], p[d]);
+            r.bounds.upper[d] = std::max(r.bounds.upper[d], p[d]);
+        }
+    r.ring = std::move(ring);
+    return r;
+}
+
+// GCC 12 sees a Boost.Geometry rescaling factor as maybe uninitialized (it is set on every path)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+double overlapArea(const Region& a, const Region& b)
+{
+    bg::model::multi_polygon<BPolygon> shared;
+    bg::intersection(toBoost(a.vertices()), toBoost(b.vertices()), shared);
+    return bg::area(shared);
+}
+#pragma GCC diagnostic pop
+
 bool hasRegion(const Dictionary& b) { return b.found("box") || b.found("polygon"); }
 
 Region readRegion(const Dictionary& b, double dp, const std::optional<Box2>& domain)
 {
     if (b.found("box") && b.found("polygon")) b.fail("polygon", "a block takes either a box or a polygon, not both");
-    if (b.found("polygon")) return polygonRegion(b, dp, domain);
+    if (b.found("polygon")) return readPolygon(b, dp, domain);
     if (!b.found("box")) b.fail("box", "the block needs its space: box (x0 y0) (x1 y1); or polygon ((x0 y0) ...);");
     Region r;
     r.key = "box";

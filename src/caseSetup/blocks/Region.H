@@ -61,6 +61,13 @@ Region readRegion(const Dictionary& b, double dp, const std::optional<Box2>& dom
 void warnIfUnresolved(const Dictionary& b, const std::string& name, const std::string& what, const Region& region,
                       double dp, int support);
 
+// A polygon region from its vertices (either orientation, the first not repeated), unchecked:
+// for shapes the code builds (a wall's layers along an edge).
+Region polygonRegion(std::vector<Point2> ring);
+
+// The area two regions share (Boost.Geometry's intersection).
+double overlapArea(const Region& a, const Region& b);
+
 // The block has a region entry (box or polygon).
 bool hasRegion(const Dictionary& b);
 

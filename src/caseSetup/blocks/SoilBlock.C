@@ -11,6 +11,7 @@ Usage
 #include "BlockType.H"
 
 #include <memory>
+#include <sstream>
 
 namespace seep {
 
@@ -35,6 +36,35 @@ public:
             if (!build.drained(x))
                 build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, zone->partialDensity, zone->partialDensity * dp * dp,
                           zone->porosity, Kind::soil, zi);
+    }
+
+    // A zone of the steady problem: K = k g / nu along the bedding, anisotropy times that across
+    // it, and b = beta / g (i = K^-1 q + b |q| q; docs/model.md section 2).
+    void steady(const std::string& name, const Dictionary& b, SteadyBuild& build) const override
+    {
+        b.checkKeywords({"type", "box", "polygon", "zone"});
+        const Region region = readRegion(b, build.dp, build.box);
+        for (std::size_t k = 0; k < build.soil.size(); ++k)
+            if (const double a = overlapArea(build.soil[k], region); a > 1e-9 * region.area())
+            {
+                std::ostringstream m;
+                m << "soil blocks '" << build.domain.zones[k].name << "' and '" << name << "' overlap (" << a
+                  << " m2): a point of the soil belongs to one zone; cut one of the polygons along the other";
+                b.fail(region.key, m.str());
+            }
+        build.soil.push_back(region);
+        const SoilZone& zone = soilZone(b, build.settings);
+        const auto& c = build.settings.constants;
+        const double g = build.settings.g.norm(), nu = c.mu / c.eos.rho0;
+        SteadyZone z;
+        z.name = name;
+        z.polygon = region.vertices();
+        z.Kmajor = zone.permeability * g / nu; // along the bedding
+        z.Kminor = z.Kmajor * zone.anisotropy;  // across it
+        z.angle = zone.beddingAngle;
+        z.b = zone.drag.quadratic / g;
+        build.domain.zones.push_back(z);
+        build.solid.push_back(region);
     }
 };
 

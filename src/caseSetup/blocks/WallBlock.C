@@ -72,6 +72,56 @@ public:
         if (sides.count("right")) addBox(Box2{{box.upper[0], box.lower[1]}, {box.upper[0] + t0, box.upper[1]}});
     }
 
+    // An impervious solid: the filled region, or the layers outside its listed sides.
+    void steady(const std::string&, const Dictionary& b, SteadyBuild& build) const override
+    {
+        b.checkKeywords({"type", "box", "polygon", "sides", "layers"});
+        const Region region = readRegion(b, build.dp, build.box);
+        std::vector<Region> solids;
+        const double t = b.getOrDefault<int>("layers", build.support) * build.dp;
+        if (!b.found("sides"))
+            solids.push_back(region);
+        else if (region.isBox())
+        {
+            const Box2& box = region.bounds;
+            const std::set<std::string> sides = readSides(b);
+            const double x0 = box.lower[0] - (sides.count("left") ? t : 0.0);
+            const double x1 = box.upper[0] + (sides.count("right") ? t : 0.0);
+            const auto add = [&](const Box2& w) {
+                Region r;
+                r.key = "box";
+                r.bounds = w;
+                solids.push_back(r);
+            };
+            if (sides.count("bottom")) add(Box2{{x0, box.lower[1] - t}, {x1, box.lower[1]}});
+            if (sides.count("top")) add(Box2{{x0, box.upper[1]}, {x1, box.upper[1] + t}});
+            if (sides.count("left")) add(Box2{{box.lower[0] - t, box.lower[1]}, {box.lower[0], box.upper[1]}});
+            if (sides.count("right")) add(Box2{{box.upper[0], box.lower[1]}, {box.upper[0] + t, box.upper[1]}});
+        }
+        else
+        {
+            // a band outside each listed edge (the ring runs counterclockwise: outside is to the right)
+            const std::vector<Point2>& ring = region.ring;
+            const std::size_t n = ring.size();
+            const std::vector<bool> written = readEdges(b, n);
+            for (std::size_t w = 0; w < n; ++w)
+            {
+                if (!written[w]) continue;
+                const std::size_t k = region.reversed ? (2 * n - 2 - w) % n : w;
+                const Point2& a = ring[k];
+                const Point2& c = ring[(k + 1) % n];
+                const double len = std::hypot(c[0] - a[0], c[1] - a[1]);
+                const double nx = (c[1] - a[1]) / len * t, ny = -(c[0] - a[0]) / len * t;
+                solids.push_back(polygonRegion({a, {a[0] + nx, a[1] + ny}, {c[0] + nx, c[1] + ny}, c}));
+            }
+        }
+        for (const Region& r : solids)
+        {
+            build.domain.walls.push_back(r.vertices());
+            build.solid.push_back(r);
+        }
+    }
+
 private:
     static std::set<std::string> readSides(const Dictionary& b)
     {

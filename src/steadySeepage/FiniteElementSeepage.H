@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Steady free-surface seepage through a cross section of any shape (SteadyDomain.H) by linear
+    triangle finite elements on a fixed mesh (SeepageMesh.H). The unknown is the nodal total head h.
+    Each element conducts K_e = R(angle) diag(Kmajor, Kminor) R^T; for the Forchheimer law
+    K_eff = (K_e^-1 + b |q| I)^-1, |q| the speed the law gives at the element's head gradient.
+    The free surface is not meshed: an element conducts eps K_e + (1 - eps) chi_e K_eff, chi_e the
+    fraction of its area where the pressure head p = h - y (linear on it) is positive, eps the dry
+    conductivity factor (default 1e-6: the water let through the dry soil is of that order of the
+    discharge). chi_e is integrated exactly over the element, either of the sharp step (p > 0;
+    saturationWidth = 0) or, by default, of a cubic smoothstep from 0 at p = -delta to 1 at p = delta
+    with delta = 1e-4 of the head range: the sharp fraction is not differentiable where p is constant
+    on an element, as where water falls at p ~ 0 (a free surface entering a drain vertically, water
+    leaving a core), and Newton's method fails there (finiteElementSeepageTests measures what delta
+    changes: 3 delta / 16 times the seepage face's height in Charny's identity).
+    Iteration: Picard steps (the element weights under-relaxed, the frozen problem solved by
+    Cholesky) until the residual is below newtonFrom with the active set settled, then Newton's
+    method (exact Jacobian, including chi's and the Forchheimer law's derivatives; sparse LU), its
+    step limited at every node and backtracked, a Picard step where that fails.
+    Boundary conditions: h = level on submerged nodes; on nodes exposed to the air and on drain
+    boundaries the seepage condition p <= 0, outflow >= 0, p * outflow = 0, by an active set updated
+    after every step: an active node (h = y) is released when its nodal reaction is an inflow, a
+    released one is held when its pressure head is positive. Elsewhere no flow.
+    All flows are per unit width [m^2/s], positive as named.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "SeepageMesh.H"
+#include "SteadyDomain.H"
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace seep {
+
+enum class FreeSurfaceIterationMethod {
+    Newton, // exact derivative of chi, line search (the default; far fewer steps)
+    Picard  // chi frozen per step, under-relaxed by `relaxation` (Newton's first steps, too)
+};
+
+struct FiniteElementControl
+{
+    double dryFactor = 1e-6; // eps: the conductivity of the dry part of an element over the wet one's
+    // delta / (head range): the saturation rises from 0 to 1 as a cubic smoothstep between pressure
+    // heads -delta and delta (0: the sharp p > 0), integrated exactly over each element
+    double saturationWidth = 1e-4;
+    // Newton's step is limited to this times the head range at every node
+    double maxHeadStep = 0.03;
+    // Converged when the active set is settled and the largest nodal residual (a flow) of the
+    // unknown nodes is at most tolerance * K_max * (head range of the domain).
+    double tolerance = 1e-10;
+    // The seepage condition holds to this: an active node may take in up to seepageTolerance *
+    // K_max * (head range), a released one have a pressure head up to seepageTolerance * (head range)
+    // (more for a node that keeps switching; FiniteElementSolution::seepageViolation says how much)
+    double seepageTolerance = 1e-8;
+    int maxIterations = 500;
+    FreeSurfaceIterationMethod method = FreeSurfaceIterationMethod::Newton;
+    // Picard steps: the element weights w <- w + relaxation (w(h) - w), then the frozen problem solved;
+    // lowered by 0.6 (down to 0.05) whenever the residual has not fallen by 0.8 in 8 steps
+    double relaxation = 0.5;
+    double newtonFrom = 1e-3;    // Newton: from this residual on (with the active set settled); Picard before
+    std::ostream* log = nullptr; // one line per iteration when given
+};
+
+enum class NodeCondition {
+    NoFlow,    // interior node, or on a wall or a sheet pile
+    Submerged, // h = the reservoir's level
+    Drain,     // seepage condition, water goes into the drain
+    Exposed    // seepage condition, water comes out into the air (a seepage face where active)
+};
+
+struct BoundaryFlows
+{
+    std::vector<double> reservoirInflow; // per SteadyDomain::reservoirs: net flow into the soil
+    std::vector<double> drainOutflow;    // per SteadyDomain::drains: flow out of the soil into it
+    double seepageFaceOutflow = 0;       // out through the exposed boundary (the seepage faces)
+    double imbalance = 0;                // inflows minus outflows: zero to the solver's tolerance
+    double inflow() const;               // sum of the positive reservoir inflows
+};
+
+// One boundary edge along a polyline (exitGradient).
+struct BoundaryGradient
+{
+    Point2 a, b;
+    double distance = 0;  // of the edge's midpoint along the polyline from its start
+    double magnitude = 0; // |grad h| in the edge's triangle
+    double normal = 0;    // -grad h . n, n the outward normal: the exit gradient, > 0 where water leaves
+};
+
+struct FiniteElementSolution
+{
+    std::vector<Point2> nodes;
+    std::vector<std::array<int, 3>> triangles;    // counterclockwise
+    std::vector<int> zone;                        // per triangle
+    std::vector<double> head, pressureHead;       // per node [m]
+    std::vector<NodeCondition> condition;         // per node
+    std::vector<int> conditionIndex;              // per node: the reservoir or drain, else -1
+    std::vector<char> seepageActive;              // per node: seepage condition held at h = y
+    std::vector<Point2> velocity;                 // per triangle: Darcy velocity of its saturated part (0 if dry)
+    std::vector<double> chi;                      // per triangle: saturated area fraction
+    std::vector<double> streamFunction;           // per node: least squares of rot psi = q (psi = 0 at one node)
+    std::vector<std::vector<Point2>> freeSurface; // the p = 0 contours, each a polyline
+    BoundaryFlows flows;
+    int iterations = 0;
+    double residual = 0; // largest nodal residual of the unknown nodes over K_max * head range
+    double dryFactor = 0;
+    double saturationWidth = 0;  // delta [m]
+    double seepageViolation = 0; // of the seepage condition at the end, relative as seepageTolerance
+    SeepageMesh mesh;
+
+    // Linear interpolation; NaN outside the mesh.
+    double headAt(const Point2& p) const;
+    double pressureHeadAt(const Point2& p) const;
+    // The Darcy velocity of the triangle at p where p's pressure head is positive, else 0; NaN outside.
+    Point2 velocityAt(const Point2& p) const;
+    // Discharge through a polyline: the integral of q . n over its saturated parts, n to the right
+    // of the direction of travel (a section drawn upwards counts flow in +x). Parts outside the
+    // mesh count nothing.
+    double discharge(const std::vector<Point2>& polyline) const;
+    // The boundary edges that lie on the polyline (both ends within 1e-6 of an element size), in
+    // order along it, with the head gradient of their triangles.
+    std::vector<BoundaryGradient> exitGradient(const std::vector<Point2>& polyline) const;
+    // The exposed or drain node at the seepage condition h = y with the largest y among those within
+    // `tolerance` of the segment [a, b]; NaN if none (an exit point on that face).
+    double highestSeepageNode(const Point2& a, const Point2& b, double tolerance) const;
+
+    TriangleLocator locator;
+};
+
+// Meshes the domain (buildSeepageMesh) and solves; throws std::runtime_error if the iteration does
+// not converge in control.maxIterations.
+FiniteElementSolution solveFiniteElementSeepage(const SteadyDomain& domain, const FiniteElementControl& control = {});
+FiniteElementSolution solveFiniteElementSeepage(const SteadyDomain& domain, SeepageMesh mesh,
+                                                const FiniteElementControl& control = {});
+
+// The fraction of a triangle's area where the linear function with nodal values p is positive, and
+// its derivatives in the three values (exact; continuously differentiable where p is not constant).
+double positiveFraction(const std::array<double, 3>& p, std::array<double, 3>& derivative);
+// The mean over the triangle of S(p), S the cubic smoothstep from 0 at -delta to 1 at delta (exact:
+// 1 - the integral of the distribution function of p times S', a quartic between its breakpoints,
+// by 3-point Gauss-Legendre); continuously differentiable everywhere; -> positiveFraction as delta -> 0.
+double smoothedPositiveFraction(const std::array<double, 3>& p, double delta);
+
+} // namespace seep

@@ -1,0 +1,78 @@
+// The homogeneous trapezoidal embankment (tutorials/seepage/trapezoidalEmbankment: 4 m high, 2:1
+// slopes, 2 m crest, reservoir 3.5 m, tail water 0.5 m, Darcy K = 1 m/s) at dp = 0.4 m for 80 s,
+// against seepPotentialFoam's finite element solution of the same dictionaries (the reference's
+// own output, postProcessing/seepPotentialFoam/, read here: no number typed in).
+// Measured on 2026-12-15, dp = 0.4 / 0.2 m (means over 40-80 s): surface RMS 0.055 / 0.029 m,
+// head RMS 0.085 / 0.071 m, discharge through the three sections -4.7 to -5.6 % / -3.4 %, inflow
+// -2.9 / -2.9 % of the reference's 0.5481 m2/s (the reference converged: 0.5494, 0.5485, 0.5480,
+// 0.5479 at elements of 0.4, 0.2, 0.1, 0.05 m). At dp = 0.4 the dam still fills slowly after 40 s
+// (inflow above outflow by 3 %); run to 150 s both settle 4.2-4.8 % low.
+#include "CaseRun.H"
+
+#include <fstream>
+#include <sstream>
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+double steadyValue(const CaseRun& c, const std::string& key)
+{
+    std::ifstream in(c.dir() / "postProcessing/seepPotentialFoam/seepage.dat");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        std::istringstream s(line);
+        std::string k;
+        double v;
+        if (s >> k >> v && k == key) return v;
+    }
+    ADD_FAILURE() << "no " << key << " in seepage.dat";
+    return 0.0;
+}
+
+} // namespace
+
+TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
+{
+    const double dp = 0.4, H1 = 3.5, H2 = 0.5;
+    CaseRun c("tutorials/seepage/trapezoidalEmbankment", "embankment");
+    c.append("system/blockParticlesDict", "dp 0.4;");
+    c.append("system/controlDict", "endTime 80;\nwriteInterval 20;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+
+    // The reference: every inflow leaves again (conserved to the solver's tolerance), through
+    // the downstream slope above the tail water (its exit point) and into the tail water.
+    const double q = steadyValue(c, "discharge");
+    EXPECT_NEAR(steadyValue(c, "imbalance"), 0.0, 1e-9 * q);
+    EXPECT_GT(steadyValue(c, "seepageFace"), 0.0);
+    EXPECT_LT(steadyValue(c, "inflow.downstream"), 0.0); // the tail water receives
+    // Dupuit's discharge through the 13.1 m from Casagrande's point (0.3 of the wetted upstream
+    // slope, 7 m, in from where the reservoir meets it) to the downstream toe bounds it from below:
+    // Dupuit ignores the seepage face, which shortens the path (K (H1^2 - H2^2) / (2 13.1) = 0.458).
+    EXPECT_GT(q, 1.0 * (H1 * H1 - H2 * H2) / (2.0 * 13.1));
+
+    // The run against it, means over 40-80 s (steady from about 35 s):
+    const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
+    // free surface and pore pressure head within dp/2 RMS, as for the rectangular dam
+    // (darcyDamTest.C: the lattice resolves the surface to half a spacing)
+    EXPECT_LT(CaseRun::mean(e, 1, 40.0, 80.0), 0.5 * dp);
+    EXPECT_LT(CaseRun::mean(e, 5, 40.0, 80.0), 0.5 * dp);
+    // Discharge through the sections (x = 8, 10 and across the downstream slope) and the inflow:
+    // within 7.5 % of the reference. Not the rectangular dam's 5 %: here the SPH discharge is low by
+    // 4.7-5.6 % at this spacing and 3.4 % at dp = 0.2 (slowly converging; see the header and
+    // docs/accuracy.md); 7.5 % is that error with a third of it again for the sections' noise.
+    const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 40.0, 80.0), q, 0.075 * q) << "section " << k;
+    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    const auto at = [&](double t) {
+        for (const auto& row : b)
+            if (std::abs(row[0] - t) < 0.01) return row;
+        ADD_FAILURE() << "no waterBalance row at t = " << t;
+        return std::vector<double>(5, 0.0);
+    };
+    EXPECT_NEAR((at(80.0)[2] - at(40.0)[2]) / 40.0, q, 0.075 * q);
+    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
+    EXPECT_TRUE(c.nothingLost());
+}
