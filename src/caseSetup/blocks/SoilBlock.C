@@ -60,7 +60,7 @@ public:
         z.name = name;
         z.polygon = region.vertices();
         z.Kmajor = zone.permeability * g / nu; // along the bedding
-        z.Kminor = z.Kmajor * zone.anisotropy;  // across it
+        z.Kminor = z.Kmajor * zone.anisotropy; // across it
         z.angle = zone.beddingAngle;
         z.b = zone.drag.quadratic / g;
         build.domain.zones.push_back(z);
