@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -79,6 +78,8 @@ double smoothedPositiveFraction(const std::array<double, 3>& p, double delta)
     return 1 - integral;
 }
 
+// chi and its derivatives in the nodal pressure heads: exact for the step; for the smoothstep (C1
+// everywhere) central differences of the exact fraction, the step 1e-6 of its scale
 static double fraction(const std::array<double, 3>& p, double delta, std::array<double, 3>& d)
 {
     if (delta <= 0) return positiveFraction(p, d);
@@ -119,6 +120,7 @@ struct Element
     std::array<double, 3> gx, gy; // shape function gradients
     double k1, k2, c, s, b;       // conductivities along / across the bedding, its cos and sin, Forchheimer b
     Tensor K;                     // Darcy tensor
+    Tensor Kdry;                  // the dry part's (over eps): the law's at a unit gradient
 };
 
 // The flow law of an element at head gradient g: K_eff with q = -K_eff g and, for Newton, the
@@ -215,6 +217,7 @@ public:
             e.K.xx = e.c * e.c * e.k1 + e.s * e.s * e.k2;
             e.K.xy = e.c * e.s * (e.k1 - e.k2);
             e.K.yy = e.s * e.s * e.k1 + e.c * e.c * e.k2;
+            e.Kdry = elementLaw(e, 0, 1, false).Keff;
             Kmax_ = std::max({Kmax_, e.k1, e.k2});
             el_.push_back(e);
         }
@@ -337,11 +340,12 @@ private:
             const double chi = fraction(p, delta_, dchi);
             w_[k] = eps + (1 - eps) * chi;
             const double w = weights ? (*weights)[k] : w_[k];
-            // the dry part conducts eps K (Darcy: the unsaturated soil's water is not the flow the
-            // law describes), the wet part K_eff
+            // the dry part conducts eps times the law's conductivity at a unit gradient (a fixed
+            // tensor: the dry soil's head is not the flow's, and a gradient-dependent one there
+            // leaves it ill-determined), the wet part K_eff
             const double wet = w - eps;
             const Law law = elementLaw(e, gx, gy, matrix && newton);
-            const Point2 Kg = law.Keff.apply(gx, gy), K0g = e.K.apply(gx, gy);
+            const Point2 Kg = law.Keff.apply(gx, gy), K0g = e.Kdry.apply(gx, gy);
             std::array<double, 3> rloc; // A gN_a . K_eff g
             for (int a = 0; a < 3; ++a)
             {
@@ -353,7 +357,7 @@ private:
             for (int b = 0; b < 3; ++b)
             {
                 if (fixed_[e.n[b]]) continue;
-                const Point2 Tg = T.apply(e.gx[b], e.gy[b]), K0b = e.K.apply(e.gx[b], e.gy[b]);
+                const Point2 Tg = T.apply(e.gx[b], e.gy[b]), K0b = e.Kdry.apply(e.gx[b], e.gy[b]);
                 for (int a = 0; a < 3; ++a)
                 {
                     if (fixed_[e.n[a]]) continue;

@@ -4,24 +4,30 @@ Description
     triangle finite elements on a fixed mesh (SeepageMesh.H). The unknown is the nodal total head h.
     Each element conducts K_e = R(angle) diag(Kmajor, Kminor) R^T; for the Forchheimer law
     K_eff = (K_e^-1 + b |q| I)^-1, |q| the speed the law gives at the element's head gradient.
-    The free surface is not meshed: an element conducts eps K_e + (1 - eps) chi_e K_eff, chi_e the
-    fraction of its area where the pressure head p = h - y (linear on it) is positive, eps the dry
-    conductivity factor (default 1e-6: the water let through the dry soil is of that order of the
-    discharge). chi_e is integrated exactly over the element, either of the sharp step (p > 0;
-    saturationWidth = 0) or, by default, of a cubic smoothstep from 0 at p = -delta to 1 at p = delta
-    with delta = 1e-4 of the head range: the sharp fraction is not differentiable where p is constant
-    on an element, as where water falls at p ~ 0 (a free surface entering a drain vertically, water
-    leaving a core), and Newton's method fails there (finiteElementSeepageTests measures what delta
-    changes: 3 delta / 16 times the seepage face's height in Charny's identity).
+    The free surface is not meshed: an element conducts (1 - eps) chi_e K_eff + eps K_dry, chi_e
+    the fraction of its area where the pressure head p = h - y (linear on it) is positive, K_dry
+    the law's conductivity at a unit gradient. chi_e is integrated exactly over the element, of the
+    sharp step (p > 0; saturationWidth = 0) or, by default, of a cubic smoothstep from 0 at
+    p = -delta to 1 at p = delta, delta = 1e-4 of the head range: the sharp fraction is not
+    differentiable where p is constant on an element, as where water falls at p ~ 0 (a free
+    surface entering a drain vertically, water leaving a core), and Newton's method fails there.
+    eps, the dry factor, is 1e-4: the water let through the dry soil is below 1e-4 of the discharge,
+    while a smaller eps leaves the heads of dry nodes next to a wet region so weakly tied that
+    Newton's method stalls (finiteElementSeepageTests measures what delta and eps change).
     Iteration: Picard steps (the element weights under-relaxed, the frozen problem solved by
-    Cholesky) until the residual is below newtonFrom with the active set settled, then Newton's
-    method (exact Jacobian, including chi's and the Forchheimer law's derivatives; sparse LU), its
-    step limited at every node and backtracked, a Picard step where that fails.
+    Cholesky) until the residual is below newtonFrom with the active set settled; then Newton's
+    method (Jacobian with chi's derivatives, exact for the step and by central differences of the
+    exact smoothstep fraction, and the Forchheimer law's tangent; sparse LU), its step
+    limited to maxHeadStep at every node and backtracked, with a Levenberg-Marquardt shift where the
+    line search fails, a Picard step where that fails too (kept only if it lowers the residual).
     Boundary conditions: h = level on submerged nodes; on nodes exposed to the air and on drain
     boundaries the seepage condition p <= 0, outflow >= 0, p * outflow = 0, by an active set updated
     after every step: an active node (h = y) is released when its nodal reaction is an inflow, a
-    released one is held when its pressure head is positive. Elsewhere no flow.
-    All flows are per unit width [m^2/s], positive as named.
+    released one is held when its pressure head is positive (with hysteresis: seepageTolerance).
+    Elsewhere no flow. All flows are per unit width [m^2/s], positive as named.
+    Known limit: a core far less pervious than the shell downstream of it (K ratio 100 and more)
+    makes the water fall through the shell's dry soil at p ~ 0; the iteration then needs hundreds of
+    steps or does not converge (std::runtime_error) on fine meshes.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -41,11 +47,12 @@ enum class FreeSurfaceIterationMethod {
 
 struct FiniteElementControl
 {
-    double dryFactor = 1e-6; // eps: the conductivity of the dry part of an element over the wet one's
+    double dryFactor = 1e-4; // eps: the conductivity of the dry part of an element over the wet one's
     // delta / (head range): the saturation rises from 0 to 1 as a cubic smoothstep between pressure
     // heads -delta and delta (0: the sharp p > 0), integrated exactly over each element
     double saturationWidth = 1e-4;
-    // Newton's step is limited to this times the head range at every node
+    // Newton's step is limited to this times the head range at every node (a dry node next to a
+    // degenerate wet region otherwise takes steps of kilometres)
     double maxHeadStep = 0.03;
     // Converged when the active set is settled and the largest nodal residual (a flow) of the
     // unknown nodes is at most tolerance * K_max * (head range of the domain).

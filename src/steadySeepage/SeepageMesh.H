@@ -67,7 +67,7 @@ public:
     // coordinates in it, or -1 outside the mesh.
     int locate(const std::vector<Point2>& nodes, const std::vector<std::array<int, 3>>& triangles, const Point2& p,
                std::array<double, 3>& barycentric) const;
-    // Every triangle whose bucket overlaps the box [lo, hi] (each once, unsorted).
+    // Every triangle whose bucket overlaps the box [lo, hi], each once, in increasing order.
     void candidates(const Point2& lo, const Point2& hi, std::vector<int>& out) const;
 
 private:

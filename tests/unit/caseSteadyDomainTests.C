@@ -89,8 +89,8 @@ TEST(CaseSteadyDomain, ABufferFullOfSoilTouchesNothing)
 
 // The finite element solution of the Darcy dam tutorial's own dictionaries: Charny's discharge
 // K (H1^2 - H2^2) / (2 L) = 0.96 m2/s holds exactly for the continuous problem; on these meshes
-// the discrete one is within 1e-4 of it (measured 2026-12-15: 4.4e-8 at elements of 0.25 m,
-// at most 1.7e-5 down to 0.0625 m), water conserved to rounding, the tail water receiving.
+// the discrete one is within 1e-4 of it (measured 2026-12-15: -1.2e-5 at elements of 0.5 to
+// 0.0625 m, the wet fraction's smoothing and the dry factor), water conserved to rounding, the tail water receiving.
 TEST(CaseSteadyDomain, TheDarcyDamsDischargeIsCharnys)
 {
     const auto dir = std::filesystem::path(SEEPSPH_SOURCE_DIR) / "tutorials/seepage/rectangularDam";
