@@ -2,9 +2,11 @@
 
 #include "FreeSurface.H"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace seep {
 
@@ -58,60 +60,26 @@ ReferenceError<2>::ReferenceError(const FunctionObjectArgs<2>& a)
 
 SEEP_ADD_TO_RUN_TIME_SELECTION_TABLE(FunctionObjectTable, referenceError, makeFunctionObject<ReferenceError<2>>)
 
-template<>
-ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEvaluator<2>& kernel) const
+namespace {
+
+// RMS, mean and largest of the surface's errors in the columns.
+void surfaceStatistics(const std::vector<double>& errors, ReferenceDistance& r)
 {
-    if (mesh_)
+    for (double e : errors)
     {
-        const MeshSolution& m = *mesh_;
-        const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, base_, sys.domainMax[1], threshold_);
-        ReferenceDistance r;
-        for (std::size_t c = 0; c < xs_.size(); ++c)
-        {
-            const double e = (std::isfinite(ys[c]) ? ys[c] : base_) - m.surfaceAt(xs_[c]);
-            r.surfaceRMS += e * e;
-            r.surfaceMean += e;
-            r.surfaceMax = std::max(r.surfaceMax, std::abs(e));
-        }
-        r.surfaceRMS = std::sqrt(r.surfaceRMS / double(xs_.size()));
-        r.surfaceMean /= double(xs_.size());
-        r.faceError = std::nan("");
-        const auto& f = sys.fluid;
-        const double rhoG = sys.constants.eos.rho0 * sys.gravity();
-        double sum = 0.0;
-        long count = 0;
-        for (std::size_t i = 0; i < f.size(); ++i)
-        {
-            if (f.kind[i] != Kind::fluid) continue;
-            const double psi = m.pressureHeadAt({f.x[i][0], f.x[i][1]});
-            if (!(psi > 0.0)) continue;
-            const double e = f.p[i] / rhoG - psi;
-            sum += e * e;
-            ++count;
-        }
-        r.headRMS = count ? std::sqrt(sum / double(count)) : std::nan("");
-        return r;
-    }
-    const SteadySolution& s = reference_.solution;
-    const double x0 = reference_.x0, y0 = reference_.y0, L = s.nx * s.hx;
-    const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, y0, sys.domainMax[1], threshold_);
-    ReferenceDistance r;
-    const std::size_t n = xs_.size() - 1;
-    auto error = [&](std::size_t c) {
-        const double y = std::isfinite(ys[c]) ? ys[c] : y0;
-        return (y - y0) - s.surfaceAt(xs_[c] - x0);
-    };
-    for (std::size_t c = 0; c < n; ++c)
-    {
-        const double e = error(c);
         r.surfaceRMS += e * e;
         r.surfaceMean += e;
         r.surfaceMax = std::max(r.surfaceMax, std::abs(e));
     }
-    r.surfaceRMS = std::sqrt(r.surfaceRMS / double(n));
-    r.surfaceMean /= double(n);
-    r.faceError = error(n);
+    r.surfaceRMS = std::sqrt(r.surfaceRMS / double(errors.size()));
+    r.surfaceMean /= double(errors.size());
+}
 
+// RMS of p/(rho0 g) - psi over the water particles where the reference's pressure head psi(x, y)
+// is a number (its wet soil); nan without any.
+template<class PressureHead>
+double headRMS(const System<2>& sys, PressureHead psi)
+{
     const auto& f = sys.fluid;
     const double rhoG = sys.constants.eos.rho0 * sys.gravity();
     double sum = 0.0;
@@ -119,13 +87,52 @@ ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEv
     for (std::size_t i = 0; i < f.size(); ++i)
     {
         if (f.kind[i] != Kind::fluid) continue;
-        const double x = f.x[i][0] - x0, y = f.x[i][1] - y0;
-        if (x < 0.0 || x > L || y < 0.0 || y > s.surfaceAt(x)) continue;
-        const double e = f.p[i] / rhoG - s.pressureHeadAt(x, y);
+        const double reference = psi(f.x[i][0], f.x[i][1]);
+        if (std::isnan(reference)) continue;
+        const double e = f.p[i] / rhoG - reference;
         sum += e * e;
         ++count;
     }
-    r.headRMS = count ? std::sqrt(sum / double(count)) : std::nan("");
+    return count ? std::sqrt(sum / double(count)) : std::nan("");
+}
+
+} // namespace
+
+template<>
+ReferenceDistance ReferenceError<2>::distance(const System<2>& sys, const RateEvaluator<2>& kernel) const
+{
+    ReferenceDistance r;
+    if (mesh_)
+    {
+        const MeshSolution& m = *mesh_;
+        const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, base_, sys.domainMax[1], threshold_);
+        std::vector<double> errors;
+        for (std::size_t c = 0; c < xs_.size(); ++c)
+            errors.push_back((std::isfinite(ys[c]) ? ys[c] : base_) - m.surfaceAt(xs_[c]));
+        surfaceStatistics(errors, r);
+        r.faceError = std::nan("");
+        r.headRMS = headRMS(sys, [&](double x, double y) {
+            const double psi = m.pressureHeadAt({x, y});
+            return psi > 0.0 ? psi : std::nan("");
+        });
+        return r;
+    }
+    const SteadySolution& s = reference_.solution;
+    const double x0 = reference_.x0, y0 = reference_.y0, L = s.nx * s.hx;
+    const auto ys = FreeSurface<2>::surfaceHeights(sys, kernel, xs_, y0, sys.domainMax[1], threshold_);
+    auto error = [&](std::size_t c) {
+        const double y = std::isfinite(ys[c]) ? ys[c] : y0;
+        return (y - y0) - s.surfaceAt(xs_[c] - x0);
+    };
+    std::vector<double> errors;
+    for (std::size_t c = 0; c + 1 < xs_.size(); ++c) errors.push_back(error(c)); // the face column last, apart
+    surfaceStatistics(errors, r);
+    r.faceError = error(xs_.size() - 1);
+    r.headRMS = headRMS(sys, [&](double xc, double yc) {
+        const double x = xc - x0, y = yc - y0;
+        if (x < 0.0 || x > L || y < 0.0 || y > s.surfaceAt(x)) return std::nan("");
+        return s.pressureHeadAt(x, y);
+    });
     return r;
 }
 

@@ -1,7 +1,7 @@
 #include "MeshSolutionFile.H"
 
 #include "FiniteElementSeepage.H"
-#include "VtkXml.H"
+#include "SteadyFileArrays.H"
 
 #include <algorithm>
 #include <cmath>
@@ -14,35 +14,11 @@ namespace seep {
 
 namespace {
 
-VtkXmlArray doubles(const std::string& name, int components, std::size_t tuples,
-                    std::function<double(std::size_t k, int c)> value)
-{
-    return {"Float64",
-            name,
-            components,
-            tuples,
-            8 * std::size_t(components),
-            [value, components](std::size_t first, std::size_t count, unsigned char* out) {
-                for (std::size_t k = first; k < first + count; ++k)
-                    for (int c = 0; c < components; ++c) putBytes(out, value(k, c));
-            }};
-}
-
 VtkXmlArray integers(const std::string& name, std::size_t tuples, std::function<std::int64_t(std::size_t k)> value)
 {
     return {"Int64", name, 1, tuples, 8, [value](std::size_t first, std::size_t count, unsigned char* out) {
                 for (std::size_t k = first; k < first + count; ++k) putBytes(out, value(k));
             }};
-}
-
-const std::vector<double>& requireArray(const VtkXmlContent& c, const char* name, std::size_t values,
-                                        const std::filesystem::path& file)
-{
-    const auto it = c.arrays.find(name);
-    if (it == c.arrays.end() || (values > 0 && it->second.size() != values))
-        throw std::runtime_error(file.string() + ": no array '" + name +
-                                 "' of the right size; rerun seepPotentialFoam to write it again");
-    return it->second;
 }
 
 } // namespace
@@ -128,17 +104,7 @@ void writeMeshSolutionFile(const std::filesystem::path& file, const FiniteElemen
 
 MeshSolution readMeshSolutionFile(const std::filesystem::path& file)
 {
-    if (!std::filesystem::exists(file))
-        throw std::runtime_error(file.string() + " does not exist: run seepPotentialFoam first");
-    VtkXmlContent c;
-    try
-    {
-        c = readVtkXml(file);
-    }
-    catch (const std::runtime_error& e)
-    {
-        throw std::runtime_error(std::string(e.what()) + ": rerun seepPotentialFoam");
-    }
+    const VtkXmlContent c = readSteadyFile(file);
     MeshSolution s;
     const auto& points = requireArray(c, "Points", 0, file);
     const std::size_t n = points.size() / 3;

@@ -1,40 +1,12 @@
 #include "SteadySolutionFile.H"
 
-#include "VtkXml.H"
+#include "SteadyFileArrays.H"
 
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace seep {
-
-namespace {
-
-VtkXmlArray doubles(const std::string& name, int components, std::size_t tuples,
-                    std::function<double(std::size_t k, int c)> value)
-{
-    return {"Float64",
-            name,
-            components,
-            tuples,
-            8 * std::size_t(components),
-            [value, components](std::size_t first, std::size_t count, unsigned char* out) {
-                for (std::size_t k = first; k < first + count; ++k)
-                    for (int c = 0; c < components; ++c) putBytes(out, value(k, c));
-            }};
-}
-
-const std::vector<double>& requireArray(const VtkXmlContent& c, const char* name, std::size_t values,
-                                        const std::filesystem::path& file)
-{
-    const auto it = c.arrays.find(name);
-    if (it == c.arrays.end() || (values > 0 && it->second.size() != values))
-        throw std::runtime_error(file.string() + ": no array '" + name +
-                                 "' of the right size; rerun seepPotentialFoam to write it again");
-    return it->second;
-}
-
-} // namespace
 
 void writeSteadySolutionFile(const std::filesystem::path& file, const SteadySolution& s, double x0, double y0,
                              double rho0, double g)
@@ -67,17 +39,7 @@ void writeSteadySolutionFile(const std::filesystem::path& file, const SteadySolu
 
 SteadySolutionFile readSteadySolutionFile(const std::filesystem::path& file)
 {
-    if (!std::filesystem::exists(file))
-        throw std::runtime_error(file.string() + " does not exist: run seepPotentialFoam first");
-    VtkXmlContent c;
-    try
-    {
-        c = readVtkXml(file);
-    }
-    catch (const std::runtime_error& e)
-    {
-        throw std::runtime_error(std::string(e.what()) + ": rerun seepPotentialFoam");
-    }
+    const VtkXmlContent c = readSteadyFile(file);
     int extent[6] = {0, 0, 0, 0, 0, 0};
     double origin[3] = {0, 0, 0}, spacing[3] = {0, 0, 0};
     std::istringstream e(c.attribute("ImageData", "WholeExtent")), o(c.attribute("ImageData", "Origin")),

@@ -40,16 +40,22 @@ void checkFluidLevel(const Dictionary& b, const Region& region, double level, do
     }
 }
 
-// The water of the steady seepage solution that seepPotentialFoam wrote
-// (postProcessing/seepPotentialFoam/head.vti), on the lattice of the box below the steady free
-// surface, with its pore pressure and Darcy velocity.
-void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& build)
+// `surface seepPotentialFoam;` and nothing that the steady solution sets itself.
+void checkSteadyEntries(const Dictionary& b)
 {
     b.getWord("surface", {"seepPotentialFoam"});
     if (b.found("level") || b.found("U"))
         b.fail(b.found("level") ? "level" : "U",
                "a block filled from the steady seepage solution (surface seepPotentialFoam) takes its level and U "
                "from it: remove this entry");
+}
+
+// The water of the steady seepage solution that seepPotentialFoam wrote
+// (postProcessing/seepPotentialFoam/head.vti), on the lattice of the box below the steady free
+// surface, with its pore pressure and Darcy velocity.
+void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& build)
+{
+    checkSteadyEntries(b);
     const auto file = build.caseDir / "postProcessing/seepPotentialFoam/head.vti";
     SteadySolutionFile f;
     try
@@ -84,11 +90,7 @@ void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& bui
 // lattice points of the region inside the meshed soil where the steady pressure head is positive.
 void addMeshSeepageWater(const Dictionary& b, const Region& region, BlockBuild& build)
 {
-    b.getWord("surface", {"seepPotentialFoam"});
-    if (b.found("level") || b.found("U"))
-        b.fail(b.found("level") ? "level" : "U",
-               "a block filled from the steady seepage solution (surface seepPotentialFoam) takes its level and U "
-               "from it: remove this entry");
+    checkSteadyEntries(b);
     MeshSolution s;
     try
     {
