@@ -30,10 +30,13 @@ find_package(OpenMP REQUIRED)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# CTest's BUILD_TESTING (default ON) is declared before any find_package in src/: CGAL's config
+# declares its own option BUILD_TESTING OFF, which would otherwise win on a fresh configure
+include(CTest)
+
 add_subdirectory(src)
 add_subdirectory(applications)
 
-include(CTest)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
