@@ -3,7 +3,7 @@
 # from a static archive.
 add_library(seepCase OBJECT RunControls.C CaseSettings.C ParticleTable.C ParticleBlocks.C BlockOverlaps.C
             SystemBuilder.C TimeDirectories.C Arguments.C CaseSteadyDomain.C
-            blocks/BlockGeometry.C blocks/Region.C blocks/FluidBlock.C blocks/SoilBlock.C blocks/WallBlock.C blocks/OpenBoundaryBlock.C blocks/DrainBlock.C
+            blocks/BlockGeometry.C blocks/Region.C blocks/FluidBlock.C blocks/SoilBlock.C blocks/WallBlock.C blocks/OpenBoundaryBlock.C blocks/DrainBlock.C blocks/SheetPileBlock.C
             dragLaws/Darcy.C dragLaws/Ergun.C)
 target_include_directories(seepCase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/blocks
                            ${CMAKE_CURRENT_SOURCE_DIR}/dragLaws)

@@ -12,11 +12,27 @@ namespace seep {
 
 namespace {
 
+// Whether segment p-q crosses a sheet pile (blocks/SheetPileBlock.C): open water does not.
+bool crossesThinWall(const std::vector<std::array<Point2, 2>>& walls, const Point2& p, const Point2& q)
+{
+    const auto cross = [](double ux, double uy, double vx, double vy) { return ux * vy - uy * vx; };
+    for (const auto& w : walls)
+    {
+        const Point2 &a = w[0], &b = w[1];
+        const double d1 = cross(b[0] - a[0], b[1] - a[1], p[0] - a[0], p[1] - a[1]);
+        const double d2 = cross(b[0] - a[0], b[1] - a[1], q[0] - a[0], q[1] - a[1]);
+        const double d3 = cross(q[0] - p[0], q[1] - p[1], a[0] - p[0], a[1] - p[1]);
+        const double d4 = cross(q[0] - p[0], q[1] - p[1], b[0] - p[0], b[1] - p[1]);
+        if (((d1 < 0 && d2 > 0) || (d1 > 0 && d2 < 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0))) return true;
+    }
+    return false;
+}
+
 // Which reservoir's water fills each cell of a raster over the case (-1: none).
 class OpenWater
 {
 public:
-    OpenWater(const SteadyBuild& build, double cell)
+    OpenWater(const SteadyBuild& build, double cell) : thinWalls_(build.domain.thinWalls)
     {
         Box2 all{{1e300, 1e300}, {-1e300, -1e300}};
         const auto grow = [&](double x, double y) {
@@ -57,6 +73,7 @@ public:
                     for (long si : {i + di, i - di})
                     {
                         if (si < 0 || sj < 0 || si >= nx_ || sj >= ny_) continue;
+                        if (crossesThinWall(thinWalls_, p, {xOf(si), yOf(sj)})) continue;
                         const int r = owner_[std::size_t(sj * nx_ + si)];
                         if (r >= 0 && p[1] < levels_[std::size_t(r)]) return r;
                     }
@@ -96,6 +113,7 @@ private:
                 if (n[0] < 0 || n[1] < 0 || n[0] >= nx_ || n[1] >= ny_) continue;
                 const long m = n[1] * nx_ + n[0];
                 if (!open[std::size_t(m)] || yOf(n[1]) >= level || owner_[std::size_t(m)] == int(k)) continue;
+                if (crossesThinWall(thinWalls_, {xOf(i), yOf(j)}, {xOf(n[0]), yOf(n[1])})) continue;
                 claim(build, k, m);
                 queue.push_back(m);
             }
@@ -119,6 +137,7 @@ private:
         owner_[std::size_t(c)] = int(k);
     }
 
+    std::vector<std::array<Point2, 2>> thinWalls_;
     double cell_ = 1.0, x0_ = 0.0, y0_ = 0.0;
     long nx_ = 0, ny_ = 0;
     std::vector<int> owner_;

@@ -20,8 +20,8 @@ double readSpacing(const Dictionary& d)
     return dp;
 }
 
-// An inlet or outlet level above the top of the dam (every soil block and every filled wall block,
-// as a weir on its foundation) overtops it; one below every soil block does not reach it. Both
+// An inlet or outlet level above the top of the dam (every soil block, every filled wall block and
+// sheet pile, as a weir on its foundation) overtops it; one below every soil block does not reach it. Both
 // legal, neither a seepage case. (A buffer whose top lies below its level is a closed conduit: its
 // level is a head, not a free surface.)
 void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box2>& soil,
@@ -41,7 +41,7 @@ void warnAboutCrest(const std::vector<OpenBoundary>& open, const std::vector<Box
         std::ostringstream m;
         if (highest > crest + 0.5 * o.dp)
             m << o.name << "'s level " << highest << " lies above the dam crest (y = " << crest
-              << ", the top of the soil and filled wall blocks): water will flow over the dam";
+              << ", the top of the soil, filled wall blocks and sheet piles): water will flow over the dam";
         else if (lowest < base)
             m << o.name << "'s level " << lowest << " lies below the base of the soil blocks (y = " << base
               << "): its water does not reach them";
@@ -112,11 +112,14 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
         if (auto c = type->condition(name, b, pb.dp, support)) pb.conditions.push_back(c);
     }
     checkSeparateBuffers(pb.boundaries, openDicts);
-    if (const auto domain = readDomain(d))
+    const auto domain = readDomain(d);
+    if (domain)
     {
         pb.hasDomain = true;
         pb.domain = *domain;
     }
+    for (const auto& [name, b] : blockList)
+        for (const auto& s : makeBlockType(b)->thinWalls(b, pb.dp, domain)) pb.thinWalls.push_back(s);
     // last: a parameter left unused by an error in a block (`box` broken, `$damHeight` unread) is
     // reported after that error
     d.checkKeywords({"dp", "blocks", "domain"});

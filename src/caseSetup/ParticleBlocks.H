@@ -26,6 +26,7 @@ Usage
 #include "ParticleTable.H"
 #include "Region.H"
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -38,6 +39,7 @@ struct ParticleBlocks
     double dp = 0.1;
     std::vector<OpenBoundary> boundaries; // the inlets and outlets (seepPotentialFoam reads them)
     std::vector<std::shared_ptr<BoundaryCondition<2>>> conditions; // of every block that has one
+    std::vector<std::array<Point2, 2>> thinWalls;                  // the sheet piles' segments
     bool hasDomain = false;
     Box2 domain;
 };

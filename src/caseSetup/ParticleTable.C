@@ -136,6 +136,7 @@ void writeSolverState(const fs::path& dir, const std::string& timeName, const So
       << "intoWalls       " << s.counters.intoWalls << ";\n"
       << "keptOutOfWalls  " << s.counters.keptOutOfWalls << ";\n";
     if (s.counters.drained > 0) o << "drained         " << s.counters.drained << ";\n";
+    if (s.counters.keptOffPiles > 0) o << "keptOffPiles    " << s.counters.keptOffPiles << ";\n";
     writeFileAtomically(dir / "solverState", o.str());
 }
 
@@ -157,6 +158,7 @@ SolverState readSolverState(const fs::path& dir)
     s.counters.intoWalls = d.get<long>("intoWalls");
     s.counters.keptOutOfWalls = d.getOrDefault<long>("keptOutOfWalls", 0);
     s.counters.drained = d.getOrDefault<long>("drained", 0);
+    s.counters.keptOffPiles = d.getOrDefault<long>("keptOffPiles", 0);
     return s;
 }
 

@@ -133,6 +133,11 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     }
     f.use({lagged, sys.hasSoil(), bedded}); // keeps what v0, rho0 and diffusion0 were given above
 
+    // the sheet piles' lines (walls/ThinWalls.H): not particles of the time directories
+    std::vector<std::array<Vec<2>, 2>> lines;
+    for (const auto& s : blocks.thinWalls) lines.push_back({Vec<2>(s[0][0], s[0][1]), Vec<2>(s[1][0], s[1][1])});
+    sys.thinWalls.build(lines, blocks.dp);
+
     if (blocks.hasDomain)
     {
         sys.domainMin = Vec<2>(blocks.domain.lower[0], blocks.domain.lower[1]);

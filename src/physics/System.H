@@ -10,6 +10,7 @@ Description
 #include "EquationOfState.H"
 #include "OpenBoundary.H"
 #include "Particles.H"
+#include "ThinWalls.H"
 
 #include <memory>
 #include <vector>
@@ -28,6 +29,7 @@ struct System
     FluidParticles<D> fluid;
     WallParticles<D> wall;
     SoilParticles<D> soil;
+    ThinWalls<D> thinWalls; // sheet piles and other walls thinner than the support (walls/ThinWalls.H)
     // the boundary conditions of the water, in the order of their blocks (BoundaryCondition.H);
     // shared by copies of the system (the solver moves it, never copies it)
     std::vector<std::shared_ptr<BoundaryCondition<D>>> conditions;
@@ -71,6 +73,7 @@ struct System
         };
         fixedGrid(wallCells, wall.x);
         fixedGrid(soilCells, soil.x);
+        if (!thinWalls.empty()) thinWalls.setUp(wall, support);
     }
 };
 

@@ -2,7 +2,9 @@
 Description
     SPH interpolation of the water's fields at an arbitrary point, Shepard-normalised, over fluid
     (and buffer) particles together with the dummy wall particles, so that a point at a wall still
-    reads the wall's extrapolated pressure. Volumes are m/rho.
+    reads the wall's extrapolated pressure. Volumes are m/rho. A point sees what a particle
+    there would see: nothing through a thin wall, the thin walls' dummies of its side
+    (walls/ThinWalls.H).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -30,10 +32,12 @@ double fluidShepard(const System<D>& sys, const RateEvaluator<D>& k, const Vec<D
 {
     const double support2 = k.support() * k.support();
     const auto& f = sys.fluid;
+    const bool near = !sys.thinWalls.empty() && sys.thinWalls.near(x);
     double s = 0.0;
     sys.fluidCells.forEachCandidate(x, [&](int j) {
         const double r2 = (x - f.x[j]).squaredNorm();
-        if (r2 < support2) s += f.mass[j] / f.rho[j] * k.W(std::sqrt(r2));
+        if (r2 >= support2 || (near && sys.thinWalls.blocks(x, f.x[j]))) return;
+        s += f.mass[j] / f.rho[j] * k.W(std::sqrt(r2));
     });
     return s;
 }
@@ -46,23 +50,27 @@ PointSample<D> samplePoint(const System<D>& sys, const RateEvaluator<D>& k, cons
     double sumP = 0.0;
     Vec<D> sumU = Vec<D>::Zero();
     const auto& f = sys.fluid;
+    const ThinWalls<D>& t = sys.thinWalls;
+    const bool near = !t.empty() && t.near(x);
     sys.fluidCells.forEachCandidate(x, [&](int j) {
         const double r2 = (x - f.x[j]).squaredNorm();
-        if (r2 >= support2) return;
+        if (r2 >= support2 || (near && t.blocks(x, f.x[j]))) return;
         const double VW = f.mass[j] / f.rho[j] * k.W(std::sqrt(r2));
         out.fluidShepard += VW;
         sumP += f.p[j] * VW;
         sumU += f.v[j] * VW;
     });
-    const auto& w = sys.wall;
-    sys.wallCells.forEachCandidate(x, [&](int j) {
+    const auto addWall = [&](const WallParticles<D>& w, int j, bool seen) {
         const double r2 = (x - w.x[j]).squaredNorm();
-        if (r2 >= support2) return;
+        if (r2 >= support2 || !seen) return;
         const double VW = w.mass[j] / w.rho[j] * k.W(std::sqrt(r2));
         out.wallShepard += VW;
         sumP += w.p[j] * VW;
         sumU += w.v[j] * VW;
-    });
+    };
+    sys.wallCells.forEachCandidate(
+        x, [&](int j) { addWall(sys.wall, j, !(near && t.blocks(x, sys.wall.x[std::size_t(j)]))); });
+
     const double total = out.fluidShepard + out.wallShepard;
     if (out.wet() && total > 0.0)
     {

@@ -163,6 +163,22 @@ public:
         return n ? sum / n : std::nan("");
     }
 
+    // A value of seepPotentialFoam's seepage.dat (`key value` lines).
+    double steadyValue(const std::string& key) const
+    {
+        std::ifstream in(dir_ / "postProcessing/seepPotentialFoam/seepage.dat");
+        std::string line;
+        while (std::getline(in, line))
+        {
+            std::istringstream s(line);
+            std::string k;
+            double v;
+            if (s >> k >> v && k == key) return v;
+        }
+        ADD_FAILURE() << "no " << key << " in seepage.dat";
+        return std::nan("");
+    }
+
 private:
     fs::path dir_;
 };

@@ -15,25 +15,6 @@
 using namespace seep;
 using namespace seep::test;
 
-namespace {
-
-double steadyValue(const CaseRun& c, const std::string& key)
-{
-    std::ifstream in(c.dir() / "postProcessing/seepPotentialFoam/seepage.dat");
-    std::string line;
-    while (std::getline(in, line))
-    {
-        std::istringstream s(line);
-        std::string k;
-        double v;
-        if (s >> k >> v && k == key) return v;
-    }
-    ADD_FAILURE() << "no " << key << " in seepage.dat";
-    return 0.0;
-}
-
-} // namespace
-
 TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
 {
     const double dp = 0.4, H1 = 3.5, H2 = 0.5;
@@ -44,10 +25,10 @@ TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
 
     // The reference: every inflow leaves again (conserved to the solver's tolerance), through
     // the downstream slope above the tail water (its exit point) and into the tail water.
-    const double q = steadyValue(c, "discharge");
-    EXPECT_NEAR(steadyValue(c, "imbalance"), 0.0, 1e-9 * q);
-    EXPECT_GT(steadyValue(c, "seepageFace"), 0.0);
-    EXPECT_LT(steadyValue(c, "inflow.downstream"), 0.0); // the tail water receives
+    const double q = c.steadyValue("discharge");
+    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
+    EXPECT_GT(c.steadyValue("seepageFace"), 0.0);
+    EXPECT_LT(c.steadyValue("inflow.downstream"), 0.0); // the tail water receives
     // Dupuit's discharge through the 13.1 m from Casagrande's point (0.3 of the wetted upstream
     // slope, 7 m, in from where the reservoir meets it) to the downstream toe bounds it from below:
     // Dupuit ignores the seepage face, which shortens the path (K (H1^2 - H2^2) / (2 13.1) = 0.458).

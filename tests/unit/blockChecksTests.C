@@ -125,9 +125,11 @@ TEST(BlockChecks, LevelsAboveTheCrestOrBelowTheBaseAreWarnings)
 {
     const std::string dam = "    dam { type soil; box (0 0) (5 10); zone dam; }\n" + base;
     std::string warnings = warningsOf(dam + "    up { type inlet; plane -7; level 11; layers 4; }\n");
-    EXPECT_NE(warnings.find("Warning: system/blockParticlesDict:6: keyword 'level': up's level 11 lies above the dam "
-                            "crest (y = 10, the top of the soil and filled wall blocks): water will flow over the dam"),
-              std::string::npos)
+    EXPECT_NE(
+        warnings.find(
+            "Warning: system/blockParticlesDict:6: keyword 'level': up's level 11 lies above the dam "
+            "crest (y = 10, the top of the soil, filled wall blocks and sheet piles): water will flow over the dam"),
+        std::string::npos)
         << warnings;
     // a level table that rises above it
     warnings = warningsOf(dam + "    up { type inlet; plane -7; levelTable ((0 8) (10 12)); layers 4; }\n");
@@ -196,7 +198,7 @@ TEST(BlockChecks, ANewBlockTypeIsOneClassAndOneRegistration)
     EXPECT_NE(errorOf([&] { generate("    post { type testPointWal; at (1 2); }\n" + base); })
                   .find("keyword 'type': unknown value 'testPointWal'; did you mean 'testPointWall'? (valid: drain, "
                         "fluid, inlet, "
-                        "outlet, soil, testPointWall, wall)"),
+                        "outlet, sheetPile, soil, testPointWall, wall)"),
               std::string::npos);
 }
 

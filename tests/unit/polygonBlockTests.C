@@ -201,3 +201,34 @@ TEST(PolygonBlocks, BadPolygonsNameTheirVertex)
               }).find("keyword 'sides': a polygon's sides are its edges by number, 0 to 2"),
               std::string::npos);
 }
+
+// A sheet pile (blocks/SheetPileBlock.C) is a line that holds no particles and takes no space;
+// lines that cannot be one are refused with their point's line.
+TEST(PolygonBlocks, SheetPilesAreLinesOffTheLattice)
+{
+    const double dp = 0.5;
+    const std::string water = "    water { type fluid; box (0 0) (8 4); }\n";
+    const ParticleTable with = generate(water + "    pile { type sheetPile; line ((4 5) (4 1)); }\n", dp);
+    const ParticleTable without = generate(water, dp);
+    EXPECT_EQ(with.size(), without.size());
+    const std::string f = "system/blockParticlesDict:";
+    const auto error = [&](const std::string& pile, const std::string& extra = "") {
+        return errorOf([&] { generate(water + "    pile { type sheetPile; " + pile + " }\n", dp, extra); });
+    };
+    EXPECT_EQ(error("line ((4.25 5) (4.25 1));"),
+              f + "5: keyword 'line': the segment from point 0 (4.25 5) to point 1 (4.25 1) runs through the "
+                  "particle position (4.25 1.25) (particles lie at (i + 1/2) dp): move it off the lattice, e.g. onto "
+                  "x = i dp or y = j dp, halfway between two rows");
+    EXPECT_EQ(error("line ((4 5) (4 4.8));"),
+              f + "5: keyword 'line': the segment from point 0 (4 5) to point 1 (4 4.8) is shorter than dp = "
+                  "0.500000 (a pile is resolved on the particle spacing)");
+    EXPECT_EQ(error("line ((4 5) (4 1));", "domain (-1 -1) (9 4.5);\n"),
+              f + "6: keyword 'line': point 0 (4 5) lies outside the domain (-1 -1) to (9 4.5)");
+    EXPECT_EQ(error("line ((4 5));"),
+              f + "5: keyword 'line': a sheet pile needs two points or more; line takes the pile's points in order, "
+                  "two or more: line ((x0 y0) (x1 y1)); found '((4 5))'");
+    EXPECT_EQ(error(""), f + "5: keyword 'type': a sheetPile block needs its line: line takes the pile's points in "
+                             "order, two or more: line ((x0 y0) (x1 y1))");
+    EXPECT_EQ(error("line ((4 5) (4 1)); box (0 0) (1 1);"),
+              f + "5: unknown keyword 'box'; valid keywords: line, type");
+}

@@ -61,6 +61,7 @@ void RunLog::step(double time, long step, double dt, const char* limit, const Sy
               << "  left the domain " << k.lost << "  into walls " << k.intoWalls << "  kept out of walls "
               << k.keptOutOfWalls;
     if (k.drained > 0) std::cout << "  into drains " << k.drained;
+    if (k.keptOffPiles > 0) std::cout << "  kept off sheet piles " << k.keptOffPiles;
     std::cout << '\n'
               << std::fixed << std::setprecision(2) << "ExecutionTime = " << executionTime()
               << " s  ClockTime = " << std::setprecision(0) << std::round(clockTime()) << " s\n\n"

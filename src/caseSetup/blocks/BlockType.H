@@ -36,6 +36,7 @@ See also
 #include "RunTimeSelectionTable.H"
 #include "SteadyDomain.H"
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -46,8 +47,12 @@ namespace seep {
 
 // What a block's particles are: water may share the soil's space (its pores), and so may a wall
 // (a cut-off wall); nothing else shares space. A drain has no particles: it takes its space from
-// the soil and the water of other blocks (BlockBuild::drained).
-enum class BlockMaterial { water, soil, wall, drain };
+// the soil and the water of other blocks (BlockBuild::drained). A thin wall (a sheet pile) is a
+// line: it takes no space, and its dummies are made by the solver (walls/ThinWalls.H).
+enum class BlockMaterial { water, soil, wall, drain, thinWall };
+
+// A straight piece of a thin wall, from one end to the other.
+using ThinWallSegment = std::array<Point2, 2>;
 
 // What the blocks of one dictionary build together: the particle table, and what the checks
 // after the last block need (the dam's extent, the open boundaries and their dictionaries).
@@ -61,7 +66,7 @@ struct BlockBuild
     long nextId = 0;
 
     std::optional<Box2> domain;               // system/blockParticlesDict's domain, if it has one
-    std::vector<Box2> soilBounds, solidWalls; // bounds of the soil and filled wall blocks: the dam (warnAboutCrest)
+    std::vector<Box2> soilBounds, solidWalls; // bounds of the soil, filled walls and piles: the dam (warnAboutCrest)
     std::vector<Region> drains;               // read before any block is filled
     std::vector<OpenBoundary> open;
     std::vector<const Dictionary*> openDicts;
@@ -117,6 +122,12 @@ public:
                                                             int /*support*/) const
     {
         return nullptr;
+    }
+    // The segments of the thin wall the block is (walls/ThinWalls.H); none by default.
+    virtual std::vector<ThinWallSegment> thinWalls(const Dictionary&, double /*dp*/,
+                                                   const std::optional<Box2>& /*domain*/) const
+    {
+        return {};
     }
     // What the block is in the steady problem (a zone, a wall, a drain, a reservoir); nothing by
     // default (water blocks: the steady solution fills the soil itself).

@@ -45,27 +45,20 @@ double twiceSignedArea(const std::vector<Point2>& ring)
     return a;
 }
 
-struct Vertex
-{
-    Point2 x;
-    int line;
-};
+} // namespace
 
-// `polygon ((x0 y0) (x1 y1) ...);` -> the vertices as written, each with its line.
-std::vector<Vertex> readVertices(const Dictionary& b)
+// `key ((x0 y0) (x1 y1) ...);` -> the points as written, each with its line.
+std::vector<Vertex> readPoints(const Dictionary& b, const std::string& key, const std::string& usage)
 {
-    const std::string usage = "polygon takes its vertices in order, the first repeated at the end: "
-                              "polygon ((x0 y0) (x1 y1) (x2 y2) (x0 y0)); " +
-                              b.foundText("polygon");
-    const std::vector<Token>& t = b.entry("polygon").tokens;
-    if (t.size() < 2 || t.front().text != "(" || t.back().text != ")") b.fail("polygon", usage);
+    const std::vector<Token>& t = b.entry(key).tokens;
+    if (t.size() < 2 || t.front().text != "(" || t.back().text != ")") b.fail(key, usage);
     std::vector<Vertex> v;
     for (std::size_t i = 1; i + 1 < t.size(); i += 4)
     {
         if (t[i].text != "(" || i + 3 >= t.size() - 1 || t[i + 3].text != ")" || t[i + 1].type != Token::Type::number ||
             t[i + 2].type != Token::Type::number)
             throw InputError(t[i].where.file, t[i].where.line,
-                             "keyword 'polygon': vertex " + std::to_string(v.size()) + " is not a pair (x y); " +
+                             "keyword '" + key + "': vertex " + std::to_string(v.size()) + " is not a pair (x y); " +
                                  usage);
         try
         {
@@ -74,10 +67,22 @@ std::vector<Vertex> readVertices(const Dictionary& b)
         catch (const std::out_of_range&) // 1e400
         {
             throw InputError(t[i].where.file, t[i].where.line,
-                             "keyword 'polygon': vertex " + std::to_string(v.size()) + " is out of range for a double");
+                             "keyword '" + key + "': vertex " + std::to_string(v.size()) +
+                                 " is out of range for a double");
         }
     }
     return v;
+}
+
+namespace {
+
+// `polygon ((x0 y0) (x1 y1) ...);` -> the vertices as written, each with its line.
+std::vector<Vertex> readVertices(const Dictionary& b)
+{
+    return readPoints(b, "polygon",
+                      "polygon takes its vertices in order, the first repeated at the end: "
+                      "polygon ((x0 y0) (x1 y1) (x2 y2) (x0 y0)); " +
+                          b.foundText("polygon"));
 }
 
 // The checks of a polygon as written (closed, simple, with area), then counterclockwise without

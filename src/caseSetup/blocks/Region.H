@@ -68,6 +68,17 @@ Region polygonRegion(std::vector<Point2> ring);
 // The area two regions share (Boost.Geometry's intersection).
 double overlapArea(const Region& a, const Region& b);
 
+// A point of a list as written, with its line in the file.
+struct Vertex
+{
+    Point2 x;
+    int line;
+};
+
+// `key ((x0 y0) (x1 y1) ...);` -> the points as written (a polygon's vertices, a line's points);
+// usage ends the message of an entry that is not such a list.
+std::vector<Vertex> readPoints(const Dictionary& b, const std::string& key, const std::string& usage);
+
 // The block has a region entry (box or polygon).
 bool hasRegion(const Dictionary& b);
 

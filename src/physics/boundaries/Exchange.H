@@ -2,7 +2,7 @@
 Description
     After each step: the exchanges of the boundary conditions (boundaries/BoundaryCondition.H),
     the removal of water that left the domain box, the walls' impermeability
-    (walls/WallContact.H), all counted as the log reports them, then the conditions' refills.
+    (walls/WallContact.H, walls/ThinWalls.H), all counted as the log reports them, then the conditions' refills.
     Water that leaves the automatic domain box escaped through a wall or was flung out: the run
     diverged (DivergenceError); with `domain` given it is removed and counted lost.
 \*---------------------------------------------------------------------------*/
@@ -27,8 +27,8 @@ void exchangeAfterStep(System<D>& sys)
     remove.assign(n, 0);
     for (const auto& c : sys.conditions) c->exchange(sys, remove);
 
-    long lost = 0, intoWalls = 0, putBack = 0, removed = 0, escaped = -1;
-#pragma omp parallel for schedule(static) reduction(+ : lost, intoWalls, putBack, removed) reduction(max : escaped)
+    long lost = 0, intoWalls = 0, putBack = 0, offPiles = 0, removed = 0, escaped = -1;
+#pragma omp parallel for schedule(static) reduction(+ : lost, intoWalls, putBack, offPiles, removed) reduction(max : escaped)
     for (long i = 0; i < long(n); ++i)
     {
         if (remove[i] || f.kind[i] != Kind::fluid)
@@ -46,6 +46,7 @@ void exchangeAfterStep(System<D>& sys)
             switch (keepOutOfWalls(sys, std::size_t(i)))
             {
             case WallContact::none:
+                if (!sys.thinWalls.empty() && sys.thinWalls.keepFrom(f, std::size_t(i))) ++offPiles;
                 break;
             case WallContact::putBack:
                 ++putBack;
@@ -68,6 +69,7 @@ void exchangeAfterStep(System<D>& sys)
     k.lost += lost;
     k.intoWalls += intoWalls;
     k.keptOutOfWalls += putBack;
+    k.keptOffPiles += offPiles;
     if (removed > 0) f.removeIf([&](std::size_t i) { return remove[i] != 0; });
     for (const auto& c : sys.conditions) c->refill(sys);
 }

@@ -93,6 +93,7 @@ struct BoundaryCounters
     long intoWalls = 0;      // water particles found inside a wall that could not be put back (removed)
     long keptOutOfWalls = 0; // water particles put back on a wall's face (WallContact.H)
     long drained = 0;        // water particles that entered a drain (blocks/DrainBlock.C)
+    long keptOffPiles = 0;   // steps of water particles undone or stopped at a thin wall (walls/ThinWalls.H)
 };
 
 } // namespace seep

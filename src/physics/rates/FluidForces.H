@@ -5,7 +5,7 @@ Description
     terms/WeaklyCompressibleTerms.H) and its neighbour sets (rates/NeighbourSets.H). For each
     fluid particle a:
 
-        for each neighbour set S (water, then walls):
+        for each neighbour set S (water, then walls, then thin walls where a is near one):
             a's side of the pair for S (S.pOverRho2a)
             for each neighbour b of S within 2h:
                 set up the pair P(a, b) once
@@ -108,9 +108,19 @@ struct FluidForces
     }
 
     // The same with the views of the neighbour sets made once (the pass makes them once for all
-    // its particles).
+    // its particles). Only water within reach of a thin wall (walls/ThinWalls.H) looks at the
+    // thin walls' dummies and at which pairs see through one: elsewhere the pass is as without.
     template<class Visit, class AfterSet>
     bool visitPairs(const System<D>& sys, const NeighbourSets<D>& sets, int a, Visit&& visit, AfterSet&& afterSet) const
+    {
+        if (!sys.thinWalls.empty() && sys.thinWalls.fluidNear[std::size_t(a)])
+            return visitPairsOf<true>(sys, sets, a, visit, afterSet);
+        return visitPairsOf<false>(sys, sets, a, visit, afterSet);
+    }
+
+private:
+    template<bool NearThinWall, class Visit, class AfterSet>
+    bool visitPairsOf(const System<D>& sys, const NeighbourSets<D>& sets, int a, Visit& visit, AfterSet& afterSet) const
     {
         const auto& f = sys.fluid;
         const double support2 = kernel.support() * kernel.support();
@@ -122,26 +132,51 @@ struct FluidForces
         {
             using Set = std::decay_t<decltype(set)>;
             const double pOverRho2aSet = Set::pOverRho2a(pOverRho2a);
-            set.cells.forEachCandidate(xa, [&](int b) {
-                if constexpr (Set::containsA)
-                    if (b == a) return;
-                Pair<D> P; // a local of each pair: the compiler keeps it in registers
-                P.r = xa - set.x[b];
-                P.r2 = P.r.squaredNorm();
-                if (P.r2 >= support2) return;
-                alone = false;
-                P.rhoa = rhoa;
-                P.invRhoa = invRhoa;
-                P.pOverRho2a = pOverRho2aSet;
-                setUpPair(P, kernel, set, b, va);
-                visit(P, set);
-            });
+            if constexpr (Set::thin)
+            {
+                if constexpr (NearThinWall)
+                    set.forEachImage(xa, support2, [&](const MirrorImage<D>& m) {
+                        Pair<D> P;
+                        P.r = xa - m.x;
+                        P.r2 = P.r.squaredNorm();
+                        alone = false;
+                        P.rhoa = rhoa;
+                        P.invRhoa = invRhoa;
+                        P.pOverRho2a = pOverRho2aSet;
+                        P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
+                        P.mb = m.mass;
+                        P.rhob = m.rho;
+                        P.Vb = m.mass / m.rho;
+                        P.pOverRho2b = m.p / (m.rho * m.rho);
+                        P.vab = va - m.v;
+                        P.vabVisc = va - m.vViscous;
+                        visit(P, set);
+                    });
+            }
+            else
+                set.cells.forEachCandidate(xa, [&](int b) {
+                    if constexpr (Set::containsA)
+                        if (b == a) return;
+                    Pair<D> P; // a local of each pair: the compiler keeps it in registers
+                    P.r = xa - set.x[b];
+                    P.r2 = P.r.squaredNorm();
+                    if (P.r2 >= support2) return;
+                    if constexpr (NearThinWall)
+                        if (set.seenThrough(xa, b)) return;
+                    alone = false;
+                    P.rhoa = rhoa;
+                    P.invRhoa = invRhoa;
+                    P.pOverRho2a = pOverRho2aSet;
+                    setUpPair(P, kernel, set, b, va);
+                    visit(P, set);
+                });
             afterSet(set);
         };
         std::apply([&](const auto&... set) { (visitSet(set), ...); }, sets);
         return !alone;
     }
 
+public:
     static double wallLimited(double drhodt, double drhodtWater, double rhoa, double rho0)
     {
         return drhodt < drhodtWater && rhoa <= rho0 ? drhodtWater : drhodt;
@@ -216,6 +251,7 @@ public:
             forEachSet([&](auto s, auto setType) {
                 partOf[i][s] = -1;
                 if (!((T::actsOn & decltype(setType)::type::bit) && t.active())) return;
+                if (decltype(setType)::type::thin && sys.thinWalls.empty()) return; // no pile: no part
                 if (T::splitBySet || shared < 0)
                 {
                     RatePart<D> p;

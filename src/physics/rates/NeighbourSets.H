@@ -8,6 +8,11 @@ Description
                          (walls/WallPressure.H), and a's negative pressure counts as zero, so
                          that a wall pushes but never pulls (a free surface does not stick to
                          it, no tension drags water into it)
+        ThinWallNeighbours  the mirror images across a thin wall (walls/ThinWalls.H) of the
+                         water and walls a sees, where the wall hides the view; as walls
+
+    Where a lies within reach of a thin wall, the pass cuts every pair that sees through one
+    (seenThrough); elsewhere no pair can, and the pass does not look (FluidForces::visitPairs).
 
     A set declares its bit (terms/Term.H: which terms act on it) and its label (the divergence
     explanation); pOverRho2a() gives a's p/rho^2 as the set sees it. A halo set
@@ -49,6 +54,7 @@ struct WaterNeighbours
     static constexpr unsigned bit = water;
     static constexpr const char* label = "water";
     static constexpr bool containsA = true; // a is one of them: skipped
+    static constexpr bool thin = false;
 
     // the arrays' data, not the vectors: one load less a candidate in the pass
     const CellList<D>& cells;
@@ -56,11 +62,18 @@ struct WaterNeighbours
     const double *mass, *rho, *p;
     const Vec<D>* v;
 
+    const ThinWalls<D>& thinWalls;
+
     explicit WaterNeighbours(const System<D>& sys)
         : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
-          p(sys.fluid.p.data()), v(sys.fluid.v.data())
+          p(sys.fluid.p.data()), v(sys.fluid.v.data()), thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
+    // whether a (within reach of a thin wall) sees b only through one
+    bool seenThrough(const Vec<D>& xa, int b) const
+    {
+        return thinWalls.fluidNear[std::size_t(b)] && thinWalls.blocks(xa, x[b]);
+    }
     static double pOverRho2a(double value) { return value; }
 };
 
@@ -70,6 +83,7 @@ struct WallNeighbours
     static constexpr unsigned bit = walls;
     static constexpr const char* label = "walls";
     static constexpr bool containsA = false;
+    static constexpr bool thin = false;
 
     const CellList<D, 1>& cells;
     const std::vector<Vec<D>>& x;
@@ -78,19 +92,76 @@ struct WallNeighbours
     const std::vector<double>& p;
     const std::vector<Vec<D>>& v;
     const std::vector<Vec<D>>& vNoSlip;
+    const ThinWalls<D>& thinWalls;
 
     explicit WallNeighbours(const System<D>& sys)
         : cells(sys.wallCells), x(sys.wall.x), mass(sys.wall.mass), rho(sys.wall.rho), p(sys.wall.p), v(sys.wall.v),
-          vNoSlip(sys.wall.vNoSlip)
+          vNoSlip(sys.wall.vNoSlip), thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return vNoSlip[b]; }
     static double pOverRho2a(double value) { return std::max(0.0, value); }
+    bool seenThrough(const Vec<D>& xa, int b) const
+    {
+        return thinWalls.wallNear[std::size_t(b)] && thinWalls.blocks(xa, x[std::size_t(b)]);
+    }
+};
+
+// A mirror image across a thin wall (walls/ThinWalls.H): where it stands and what it carries.
+template<int D>
+struct MirrorImage
+{
+    Vec<D> x;
+    double mass, rho, p;
+    Vec<D> v, vViscous;
+};
+
+template<int D>
+struct ThinWallNeighbours
+{
+    static constexpr unsigned bit = walls;
+    static constexpr const char* label = "thin walls";
+    static constexpr bool containsA = false;
+    static constexpr bool thin = true; // visited only by water within reach of a thin wall, by its images
+
+    const System<D>& sys;
+
+    explicit ThinWallNeighbours(const System<D>& s) : sys(s) {}
+    static double pOverRho2a(double value) { return std::max(0.0, value); }
+
+    // Calls f(image) for the image, within `support2` of xa, of each water particle and dummy
+    // wall that xa sees, where it lies behind a segment as seen from xa.
+    template<class F>
+    void forEachImage(const Vec<D>& xa, double support2, F&& f) const
+    {
+        const ThinWalls<D>& t = sys.thinWalls;
+        const auto& w = sys.fluid;
+        const auto& walls = sys.wall;
+        for (std::size_t k = 0; k < t.segments.size(); ++k)
+        {
+            if (!t.nearSegment(xa, k)) continue;
+            const Vec<D> xm = t.mirror(xa, k); // images near xa are of particles near xm
+            const auto image = [&](const Vec<D>& xb, double mass, double rho, double p, const Vec<D>& v,
+                                   const Vec<D>& vViscous) {
+                const Vec<D> x = t.mirror(xb, k);
+                if ((xa - x).squaredNorm() >= support2 || !t.crosses(xa, x, k) || t.blocks(xa, xb)) return;
+                f(MirrorImage<D>{x, mass, rho, p + rho * sys.g.dot(x - xb), t.reflect(v, k), -vViscous});
+            };
+            sys.fluidCells.forEachCandidate(xm, [&](int b) {
+                const auto j = std::size_t(b);
+                image(w.x[j], w.mass[j], w.rho[j], w.p[j], w.v[j], w.v[j]);
+            });
+            sys.wallCells.forEachCandidate(xm, [&](int b) {
+                const auto j = std::size_t(b);
+                image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], t.reflect(walls.vNoSlip[j], k));
+            });
+        }
+    }
 };
 
 // The sets in the order the pass visits them (the walls after the water: their part of
 // d rho/dt is what the water's alone leaves, FluidForces::wallLimited).
 template<int D>
-using NeighbourSets = std::tuple<WaterNeighbours<D>, WallNeighbours<D>>;
+using NeighbourSets = std::tuple<WaterNeighbours<D>, WallNeighbours<D>, ThinWallNeighbours<D>>;
 
 namespace detail {
 template<int D, class... S>

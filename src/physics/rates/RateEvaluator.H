@@ -3,7 +3,7 @@ Description
     One evaluation of the rates d rho/dt and dv/dt of every fluid particle from the current
     state, in the order its parts depend on each other:
 
-        neighbour grid of the water
+        neighbour grid of the water (and which water is within reach of a thin wall)
         pressure of the water from its density (EquationOfState.H)
         state of the boundary conditions' particles (boundaries/BoundaryCondition.H)
         state of the dummy walls (walls/WallPressure.H)
@@ -53,6 +53,7 @@ public:
     {
         const Kernel& kernel = forces_.kernel;
         sys.fluidCells.build(sys.fluid.x);
+        if (!sys.thinWalls.empty()) sys.thinWalls.markNear(sys.fluid.x);
         updateFluidPressure(sys);
         for (const auto& c : sys.conditions) c->imposeState(sys, *this);
         updateWallState(sys, kernel);

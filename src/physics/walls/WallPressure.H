@@ -4,6 +4,7 @@ Description
       p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,  rho_w = EOS^-1(p_w)
     and the no-slip velocity the viscous term sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
     Negative wall pressure is cut to zero so that a free surface does not stick to the wall.
+    A dummy sums only the water it sees: none through a thin wall (walls/ThinWalls.H).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -11,10 +12,13 @@ Description
 
 namespace seep {
 
-template<int D, class Kernel>
-void updateWallState(System<D>& sys, const Kernel& kernel)
+namespace detail {
+
+// The state of the dummies `w` from the water each sees: sees(i, j) says whether dummy i sees
+// water particle j (thin walls cut sight: walls/ThinWalls.H).
+template<int D, class Kernel, class Sees>
+void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kernel, Sees&& sees)
 {
-    auto& w = sys.wall;
     const auto& f = sys.fluid;
     const double support2 = kernel.support() * kernel.support();
     const auto& eos = sys.constants.eos;
@@ -31,6 +35,7 @@ void updateWallState(System<D>& sys, const Kernel& kernel)
             const Vec<D> r = xi - f.x[j];
             const double r2 = r.squaredNorm();
             if (r2 >= support2) return;
+            if (!sees(std::size_t(i), j)) return;
             const double W = kernel.W(std::sqrt(r2));
             sumW += W;
             sumPW += f.p[j] * W;
@@ -51,6 +56,24 @@ void updateWallState(System<D>& sys, const Kernel& kernel)
             w.vNoSlip[i] = w.v[i];
         }
     }
+}
+
+} // namespace detail
+
+// The dummy walls' state, each dummy from the water it sees.
+template<int D, class Kernel>
+void updateWallState(System<D>& sys, const Kernel& kernel)
+{
+    const ThinWalls<D>& t = sys.thinWalls;
+    if (t.empty())
+    {
+        detail::updateDummies(sys.wall, sys, kernel, [](std::size_t, int) { return true; });
+        return;
+    }
+    const auto& f = sys.fluid;
+    detail::updateDummies(sys.wall, sys, kernel, [&](std::size_t i, int j) {
+        return !(t.wallNear[i] && t.fluidNear[std::size_t(j)] && t.blocks(sys.wall.x[i], f.x[std::size_t(j)]));
+    });
 }
 
 } // namespace seep

@@ -1,0 +1,144 @@
+// Sheet piles (blocks/SheetPileBlock.C, walls/ThinWalls.H): a wall down to a line keeps the water
+// of its two sides apart, and each side's water feels it as it feels an ordinary wall.
+#include "CaseRun.H"
+#include "MeshSolutionFile.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+
+using namespace seep;
+using namespace seep::test;
+
+namespace {
+
+// Water particles with x below and above `x` in time directory `time`.
+std::pair<long, long> sides(const CaseRun& c, const std::string& time, double x)
+{
+    const auto type = readLabelField(c.dir() / time / "type");
+    const auto positions = readVectorField(c.dir() / time / "positions");
+    long left = 0, right = 0;
+    for (std::size_t i = 0; i < type.size(); ++i)
+        if (type[i] == 0) (positions[i][0] < x ? left : right) += 1;
+    return {left, right};
+}
+
+const std::string probes = "(1 0.05 0)\n            (1 0.5 0)\n            (1 0.9 0)";
+
+} // namespace
+
+// The tank 2 m wide split at x = 1 by a pile from the base to above the water, 1 m of water on its
+// left, 0.5 m on its right, held 5 s; against the two halves as tanks of their own, each with an
+// ordinary wall where the pile stands. No particle may cross (none changes side at any written
+// time). The pressures beside the pile (dp/2 from it, at its foot and up it) and away from it
+// must be those of the walled half at the same point: a leak of a tenth of the 4.9 kPa across
+// the pile would show 490 Pa on either side. Tolerance rho0 g dp/4 = 123 Pa, half the tank test's
+// (tankTest.C), as the two runs differ in no geometry, only in how the pile's dummies are seen
+// (in the first state, thinWallTests.C: the same rates to rounding); the rest is the acoustic
+// noise left in a 2 s mean. Measured on 2026-12-15: within 1 to 83 Pa at the six probes (the left
+// foot 9766 Pa against 9849 beside a wall; hydrostatic there 9565).
+TEST(SheetPile, HoldsTwoLevelsApartAsWallsDo)
+{
+    const double dp = 0.05, rho0 = 1000.0, g = 9.81;
+    const std::string leftAt = "(0.5 0.05 0)\n            (0.975 0.025 0)\n            (0.975 0.5 0)",
+                      rightAt = "(1.025 0.025 0)\n            (1.025 0.25 0)\n            (1.5 0.25 0)";
+    const auto tank = [&](const std::string& name, const std::string& blocks, const std::string& at) {
+        auto c = std::make_unique<CaseRun>("tutorials/hydrostatic/tank", name);
+        c->append("system/blockParticlesDict", "dp 0.05;\nblocks\n(\n" + blocks + ");\n");
+        c->replace("system/controlDict", probes, at);
+        c->append("system/controlDict", "endTime 5;\nwriteInterval 1;");
+        return c;
+    };
+    const auto split = tank("pileTank",
+                            "    left  { type fluid; box (0 0) (1 1); }\n"
+                            "    right { type fluid; box (1 0) (2 0.5); }\n"
+                            "    pile  { type sheetPile; line ((1 0) (1 1.3)); }\n"
+                            "    tank  { type wall; box (0 0) (2 1.4); sides (bottom left right); }\n",
+                            leftAt + "\n            " + rightAt);
+    const auto left = tank("leftHalf",
+                           "    water { type fluid; box (0 0) (1 1); }\n"
+                           "    tank  { type wall; box (0 0) (1 1.4); sides (bottom left right); }\n",
+                           leftAt);
+    const auto right = tank("rightHalf",
+                            "    water { type fluid; box (1 0) (2 0.5); }\n"
+                            "    tank  { type wall; box (1 0) (2 1.4); sides (bottom left right); }\n",
+                            rightAt);
+    for (const auto* c : {split.get(), left.get(), right.get()})
+        ASSERT_TRUE(c->runs({"blockParticles", "seepSphFoam"}));
+
+    const auto start = sides(*split, "0", 1.0);
+    EXPECT_EQ(start, std::make_pair(400L, 200L));
+    for (const char* t : {"1", "2", "3", "4", "5"}) EXPECT_EQ(sides(*split, t, 1.0), start) << "t = " << t;
+
+    const auto p = CaseRun::readTable(split->dir() / "postProcessing/probes/0/p");
+    const auto pl = CaseRun::readTable(left->dir() / "postProcessing/probes/0/p");
+    const auto pr = CaseRun::readTable(right->dir() / "postProcessing/probes/0/p");
+    const double tolerance = 0.25 * rho0 * g * dp;
+    const char* where[] = {"left, centre, y = 0.05",    "left, at the pile's foot", "left, beside the pile",
+                           "right, at the pile's foot", "right, beside the pile",   "right, centre"};
+    for (std::size_t k = 1; k <= 6; ++k)
+    {
+        const auto& half = k <= 3 ? pl : pr;
+        const double here = CaseRun::mean(p, k, 3.0, 5.0), walled = CaseRun::mean(half, k <= 3 ? k : k - 3, 3.0, 5.0);
+        EXPECT_NEAR(here, walled, tolerance) << where[k - 1];
+        std::cout << where[k - 1] << ": " << here << " Pa beside the pile, " << walled << " beside a wall\n";
+    }
+    // and the two sides' pressures are their own depths' (far apart: no mixing of the two)
+    EXPECT_NEAR(CaseRun::mean(p, 4, 3.0, 5.0), rho0 * g * (0.5 - 0.025), 0.05 * rho0 * g * 0.5);
+    EXPECT_NEAR(CaseRun::mean(p, 2, 3.0, 5.0), rho0 * g * (1.0 - 0.025), 0.05 * rho0 * g * 1.0);
+    EXPECT_TRUE(split->nothingLost());
+}
+
+// A sheet pile driven to half the depth of a soil layer T = 2 m thick, 2 T long either side,
+// between reservoirs 1 m and 0.5 m over the ground (tests/integration/cases/sheetPileLayer).
+// seepPotentialFoam from the case's blocks: Harr's discharge for a pile to half the depth of an
+// endless layer, Q = K dH K(lambda')/(2 K(lambda)) = K dH / 2 (lambda = sin(pi d/(2 T))), within
+// 1 %: the layer's closed ends change it by about exp(-pi L/T) = exp(-2 pi) = 0.2 %, the mesh by
+// 0.2 % (finiteElementSeepageTests.C, SheetPile). The SPH run at dp = 0.1 m, 3 s (steady from
+// 0.5 s): no particle crosses the pile (none that started above y = -0.5 is on the other side
+// now: going round the tip takes it over 1 m at under 0.1 m/s), and the head falls across the
+// pile half way down it by at least 90 % of the reference's fall there (a leak through the pile
+// would lessen it). The SPH discharge is 8 to 21 % below the reference (measured on 2026-12-15
+// through the upstream ground, under the tip and through the downstream ground), printed here,
+// not asserted: the same SPH falls 6 to 12 % short under a weir on the same layer and 4 % under a
+// 0.4 m cut-off wall, an SPH error of confined flow entering through the ground, open
+// (docs/accuracy.md, "Sheet pile in a layer").
+TEST(SheetPile, FlowUnderItsTipInALayer)
+{
+    const double K = 0.1, dH = 0.5;
+    CaseRun c("tests/integration/cases/sheetPileLayer", "sheetPileLayer");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    const double q = c.steadyValue("discharge");
+    EXPECT_NEAR(q, K * dH / 2, 0.01 * K * dH / 2);
+    EXPECT_NEAR(c.steadyValue("inflow.tail"), -q, 1e-9 * q);
+
+    const auto id0 = readLabelField(c.dir() / "0/id"), id3 = readLabelField(c.dir() / "3/id");
+    const auto x0 = readVectorField(c.dir() / "0/positions"), x3 = readVectorField(c.dir() / "3/positions");
+    const auto type3 = readLabelField(c.dir() / "3/type");
+    std::map<long, Vector3> start;
+    for (std::size_t i = 0; i < id0.size(); ++i) start[id0[i]] = x0[i];
+    long crossed = 0, followed = 0;
+    for (std::size_t i = 0; i < id3.size(); ++i)
+    {
+        const auto s = start.find(id3[i]);
+        if (type3[i] != 0 || s == start.end() || s->second[1] < -0.5) continue;
+        ++followed;
+        crossed += (s->second[0] < 0) != (x3[i][0] < 0);
+    }
+    EXPECT_GT(followed, 900);
+    EXPECT_EQ(crossed, 0);
+
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    const auto feHead = [&](double x, double y) { return y + fe.pressureHeadAt({x, y}); };
+    const double feFall = feHead(-0.05, -0.5) - feHead(0.05, -0.5);
+    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
+    const double fall = CaseRun::mean(h, 1, 0.5, 3.0) - CaseRun::mean(h, 2, 0.5, 3.0);
+    EXPECT_GT(fall, 0.9 * feFall);
+    const auto sections = CaseRun::readTable(c.dir() / "postProcessing/sections/0/sectionFlow.dat");
+    std::cout << "discharge under the tip " << CaseRun::mean(sections, 1, 0.5, 3.0) << " m2/s, through the ground "
+              << CaseRun::mean(sections, 2, 0.5, 3.0) << " and " << -CaseRun::mean(sections, 3, 0.5, 3.0)
+              << "; seepPotentialFoam " << q << "; head fall across the pile " << fall << " m (" << feFall << ")\n";
+    EXPECT_TRUE(c.nothingLost());
+}
