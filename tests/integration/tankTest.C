@@ -193,3 +193,50 @@ TEST(HydrostaticTank, SlopingSidesHoldWaterAsVerticalOnesDo)
     EXPECT_LT(vmean, 0.01 * std::sqrt(g * 1.0));
     EXPECT_TRUE(sloped.nothingLost());
 }
+
+// The sets function object (src/postProcessing/Sets.H) on the tank at rest (dp = 0.05 m, 1 m of
+// water, 2 m wide), in OpenFOAM's layout (one file per set and time: the coordinate, then the
+// fields in the order given). A set samples what a probe samples: its point at the probe (1 0.05)
+// reads the probe's pressure (to the probes' 6 digits), its head is y + p/(rho0 g); the force is
+// the trapezoidal integral of the pressures it writes, to rounding. Physics: the uplift on the base
+// equals the weight of the water, rho0 g H W = 19 620 N/m, within 3 %: the base's face reads 2-3 %
+// above rho0 g H (uplift +2.35 %, measured on 2026-12-15), the tank's known pressure bias (README,
+// Known limitations), which this test does not judge (tankTest's first test does, with probes).
+TEST(HydrostaticTank, SetsAlongTheBaseAndAVertical)
+{
+    const double rho0 = 1000.0, g = 9.81, H = 1.0, W = 2.0;
+    CaseRun c("tutorials/hydrostatic/tank", "tankSets");
+    c.append("system/blockParticlesDict", "dp 0.05;");
+    c.replace("system/controlDict", "functions\n{",
+              "functions\n{\n    lines\n    {\n        type sets;\n        fields (p h U);\n        writeInterval 1;\n"
+              "        sets\n        {\n            base { type uniform; start (0 0 0); end (2 0 0); nPoints 41; }\n"
+              "            middle { type uniform; start (1 0.05 0); end (1 0.85 0); nPoints 9; }\n        }\n    }\n");
+    c.append("system/controlDict", "endTime 3;\nwriteInterval 1;");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
+    const auto base = CaseRun::readTable(c.dir() / "postProcessing/lines/3/base_p_h.xy");
+    ASSERT_EQ(base.size(), 41u);
+    for (const auto& row : base) ASSERT_EQ(row.size(), 3u); // distance, p, h
+    const auto middle = CaseRun::readTable(c.dir() / "postProcessing/lines/3/middle_p_h.xy");
+    ASSERT_EQ(middle.size(), 9u);
+    for (const auto& row : middle)
+    {
+        const double y = 0.05 + row[0];
+        EXPECT_NEAR(row[2], y + row[1] / (rho0 * g), 1e-6) << "y = " << y; // h = y + p/(rho0 g)
+    }
+    const auto U = CaseRun::readTable(c.dir() / "postProcessing/lines/3/middle_U.xy");
+    ASSERT_EQ(U.size(), 9u);
+    EXPECT_EQ(U[0].size(), 4u);
+    const auto force = CaseRun::readTable(c.dir() / "postProcessing/lines/0/force");
+    ASSERT_EQ(force.size(), 4u); // t = 0 .. 3
+    double trapezoid = 0.0;
+    for (std::size_t i = 1; i < base.size(); ++i) trapezoid += 0.5 * (base[i - 1][1] + base[i][1]) * (W / 40.0);
+    EXPECT_NEAR(force.back()[1], trapezoid, 1e-6 * trapezoid);
+    EXPECT_NEAR(force.back()[1], rho0 * g * H * W, 0.03 * rho0 * g * H * W);
+    const auto probe = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
+    const auto at3 =
+        std::find_if(probe.begin(), probe.end(), [](const auto& r) { return std::abs(r[0] - 3.0) < 1e-9; });
+    ASSERT_NE(at3, probe.end());
+    EXPECT_NEAR(middle[0][1], (*at3)[1], 1e-5 * (*at3)[1]);
+    std::cout << "uplift " << force.back()[1] << " N/m (weight " << rho0 * g * H * W << "), base pressure at x = 1 "
+              << base[20][1] << " Pa\n";
+}

@@ -115,6 +115,41 @@ TEST(FunctionObjects, SamplesOutsideTheCaseAreRefused)
         << warnings;
 }
 
+// sets (Sets.H): entries a set cannot be are refused with their line and keyword; both of
+// OpenFOAM's forms of the list of sets are read.
+TEST(FunctionObjects, SetsRefuseWhatIsNotALine)
+{
+    const System<2> sys = channel(0.1, 1.0, [](double) { return 0.0; });
+    const auto make = [&](const std::string& text) {
+        return makeFunctionObjects(Dictionary::parse(text, "system/controlDict"), "/nonexistent", 0.0, 1.0, 6, sys);
+    };
+    const auto errorOf = [&](const std::string& text) { return test::inputErrorOf([&] { make(text); }); };
+    const std::string line = "{ type uniform; start (0 0 0); end (3 0 0); nPoints 11; }";
+    EXPECT_EQ(make("l { type sets; fields (p h U); sets { base " + line + " } }").size(), 1u);
+    EXPECT_EQ(make("l { type sets; fields (p); sets ( base " + line + " ); }").size(), 1u);
+    EXPECT_EQ(errorOf("l { type sets; fields (p q); sets { base " + line + " } }"),
+              "system/controlDict:1: keyword 'fields': sets can sample p, U and h, not 'q'");
+    EXPECT_EQ(errorOf("l { type sets; fields (p);\n sets { base { type cloud; start (0 0 0); end (3 0 0); nPoints 11; "
+                      "} } }"),
+              "system/controlDict:2: keyword 'type': a set is `type uniform;` (or lineUniform): nPoints evenly from "
+              "start to end, not 'cloud'");
+    EXPECT_EQ(errorOf("l { type sets; fields (p); sets { base { type uniform; start (0 0 0); end (0 0 0); nPoints 11; "
+                      "} } }"),
+              "system/controlDict:1: keyword 'end': the set's end is its start: it has no length");
+    EXPECT_EQ(errorOf("l { type sets; fields (p); sets { base { type uniform; start (0 0 0); end (3 0 0); nPoints 1; "
+                      "} } }"),
+              "system/controlDict:1: keyword 'nPoints': a set needs nPoints >= 2");
+    EXPECT_NE(errorOf("l { type sets; fields (p); sets { base { type uniform; start (0 0 0); end (9 0 0); nPoints 5; "
+                      "} } }")
+                  .find("keyword 'end': set base's end (9 0 0) lies outside the case's particles"),
+              std::string::npos);
+    EXPECT_NE(errorOf("l { type sets; fields (p); axis z; sets { base " + line + " } }").find("keyword 'axis'"),
+              std::string::npos);
+    EXPECT_EQ(errorOf("l { type sets; fields (p); sets { } }"),
+              "system/controlDict:1: keyword 'sets': give at least one set: sets { base { type uniform; start (..); "
+              "end (..); nPoints N; } }");
+}
+
 // A function object is one type and its registration line, here in this file: controlDict
 // selects it by its name, its constructor checks its own entries, and an unknown type's error
 // lists every registered one.
