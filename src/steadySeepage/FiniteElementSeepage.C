@@ -878,6 +878,7 @@ std::vector<BoundaryGradient> FiniteElementSolution::exitGradient(const std::vec
         g.b = b;
         g.distance = sm;
         g.magnitude = std::hypot(gx, gy);
+        g.zone = zone[be.triangle];
         g.normal = -(gx * dy - gy * dx) / l; // outward normal (dy, -dx) / l
         out.push_back(g);
     }

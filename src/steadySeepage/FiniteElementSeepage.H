@@ -93,6 +93,7 @@ struct BoundaryGradient
     double distance = 0;  // of the edge's midpoint along the polyline from its start
     double magnitude = 0; // |grad h| in the edge's triangle
     double normal = 0;    // -grad h . n, n the outward normal: the exit gradient, > 0 where water leaves
+    int zone = -1;        // of the edge's triangle
 };
 
 struct FiniteElementSolution

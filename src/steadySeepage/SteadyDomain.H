@@ -24,6 +24,7 @@ struct SteadyZone
     double Kmajor = 1, Kminor = 1; // Darcy hydraulic conductivity along / across the bedding [m/s]
     double angle = 0;              // bedding direction from +x [rad]
     double b = 0;                  // Forchheimer (Ergun) coefficient [s^2/m^2]
+    double criticalGradient = 0;   // (rho_s/rho_w - 1)(1 - n): the upward gradient that lifts the soil (heave)
 };
 
 // A free-draining region: a hole in (or a neighbour of) the soil; water leaves the soil through its

@@ -93,18 +93,16 @@ TEST(SheetPile, HoldsTwoLevelsApartAsWallsDo)
 
 // A sheet pile driven to half the depth of a soil layer T = 2 m thick, 2 T long either side,
 // between reservoirs 1 m and 0.5 m over the ground (tests/integration/cases/sheetPileLayer).
-// seepPotentialFoam from the case's blocks: Harr's discharge for a pile to half the depth of an
-// endless layer, Q = K dH K(lambda')/(2 K(lambda)) = K dH / 2 (lambda = sin(pi d/(2 T))), within
-// 1 %: the layer's closed ends change it by about exp(-pi L/T) = exp(-2 pi) = 0.2 %, the mesh by
-// 0.2 % (finiteElementSeepageTests.C, SheetPile). The SPH run at dp = 0.1 m, 3 s (steady from
-// 0.5 s): no particle crosses the pile (none that started above y = -0.5 is on the other side
-// now: going round the tip takes it over 1 m at under 0.1 m/s), and the head falls across the
-// pile half way down it by at least 90 % of the reference's fall there (a leak through the pile
-// would lessen it). The SPH discharge is 8 to 21 % below the reference (measured on 2026-12-15
-// through the upstream ground, under the tip and through the downstream ground), printed here,
-// not asserted: the same SPH falls 6 to 12 % short under a weir on the same layer and 4 % under a
-// 0.4 m cut-off wall, an SPH error of confined flow entering through the ground, open
-// (docs/accuracy.md, "Sheet pile in a layer").
+// seepPotentialFoam from the case's blocks (and its exit gradient, below): Harr's discharge for a
+// pile to half the depth of an endless layer, Q = K dH K(lambda')/(2 K(lambda)) = K dH / 2 (lambda = sin(pi d/(2 T))),
+// within 1 %: the layer's closed ends change it by about exp(-pi L/T) = exp(-2 pi) = 0.2 %, the mesh by 0.2 %
+// (finiteElementSeepageTests.C, SheetPile). The SPH run at dp = 0.1 m, 3 s (steady from 0.5 s): no particle crosses the
+// pile (none that started above y = -0.5 is on the other side now: going round the tip takes it over 1 m at under 0.1
+// m/s), and the head falls across the pile half way down it by at least 90 % of the reference's fall there (a leak
+// through the pile would lessen it). The SPH discharge is 8 to 21 % below the reference (measured on 2026-12-15 through
+// the upstream ground, under the tip and through the downstream ground), printed here, not asserted: the same SPH falls
+// 6 to 12 % short under a weir on the same layer and 4 % under a 0.4 m cut-off wall, an SPH error of confined flow
+// entering through the ground, open (docs/accuracy.md, "Sheet pile in a layer").
 TEST(SheetPile, FlowUnderItsTipInALayer)
 {
     const double K = 0.1, dH = 0.5;
@@ -113,6 +111,17 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
     const double q = c.steadyValue("discharge");
     EXPECT_NEAR(q, K * dH / 2, 0.01 * K * dH / 2);
     EXPECT_NEAR(c.steadyValue("inflow.tail"), -q, 1e-9 * q);
+    // the exit gradient along the downstream ground (system/seepPotentialDict): largest at the
+    // pile, Harr's i(0) = pi dH / (4 T lambda K(lambda)) = 0.14977, within 2 % (the first edge's
+    // linear gradient, asserted to 2e-2 on the graded meshes of finiteElementSeepageTests.C, and
+    // the closed ends' 0.3 %; measured +1.3 %); the critical gradient of the layer's soil
+    // (porosity 0.3, grains 2650 kg/m3) (2.65 - 1)(1 - 0.3) = 1.155 and the safety against heave
+    // their ratio
+    const double lambda = std::sin(M_PI / 4), ellipticK = 1.8540746773013719; // K(sin 45 deg)
+    const double exitExact = M_PI * dH / (4 * 2.0 * lambda * ellipticK);
+    EXPECT_NEAR(c.steadyValue("exitGradient.downstream"), exitExact, 0.02 * exitExact);
+    EXPECT_NEAR(c.steadyValue("criticalGradient.downstream"), 1.155, 1e-12);
+    EXPECT_NEAR(c.steadyValue("heaveSafety.downstream"), 1.155 / c.steadyValue("exitGradient.downstream"), 1e-8);
 
     const auto id0 = readLabelField(c.dir() / "0/id"), id3 = readLabelField(c.dir() / "3/id");
     const auto x0 = readVectorField(c.dir() / "0/positions"), x3 = readVectorField(c.dir() / "3/positions");

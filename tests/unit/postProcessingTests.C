@@ -187,7 +187,7 @@ TEST(FunctionObjects, ANewTypeIsOneClassAndOneRegistration)
               "system/controlDict:1: unknown keyword 'bogus'; valid keywords: type, writeControl, writeInterval");
     EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCont; }"); }),
               "system/controlDict:1: keyword 'type': unknown value 'testWaterCont'; did you mean 'testWaterCount'? "
-              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, testWaterCount, waterBalance)");
+              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, sets, testWaterCount, waterBalance)");
 }
 
 // waterBalance: the domain's water against what crossed the planes. A particle that goes out

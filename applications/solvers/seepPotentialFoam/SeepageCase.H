@@ -13,6 +13,8 @@ Description
       tolerance      1e-8;           trialSurface: surface change per iteration, relative to H1;
                                      finiteElement: largest nodal flow residual over K H
       maxIterations  20000;          per trial exit point (trialSurface); Newton steps (finiteElement)
+      exitGradient   { ground ((0 0) (4 0)); }   finiteElement: lines along the boundary whose exit
+                                     gradient and safety against heave are written
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -40,6 +42,9 @@ struct SeepageCase
     int nx = 40, ny = 80;
     std::string method = "finiteElement";
     FreeSurfaceIteration iteration;
+    // finiteElement: lines along the boundary (a downstream ground, a seepage face) whose exit
+    // gradient and safety against heave are written (system/seepPotentialDict, exitGradient)
+    std::vector<std::pair<std::string, std::vector<Point2>>> exitLines;
 };
 
 // Throws InputError naming the file, line and keyword of what cannot be solved.

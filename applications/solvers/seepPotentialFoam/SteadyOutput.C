@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -148,10 +149,46 @@ void writeFiniteElementSolution(const std::filesystem::path& dir, const SeepageC
     if (exitPointOf(s, exit))
         summary << "exitPoint        " << exit[0] << ' ' << exit[1]
                 << "   # where the free surface meets a seepage face\n";
+    // exit gradients along the lines asked for: per boundary edge, and the largest with the
+    // safety against heave there, the zone's critical gradient over it
+    std::ostringstream exits;
+    exits
+        << "# exit gradient -dh/dn (n out of the soil) per boundary edge along each line of system/seepPotentialDict\n"
+        << "# line  distance  x  y  exitGradient  criticalGradient\n"
+        << std::setprecision(8);
+    for (const auto& [name, line] : c.exitLines)
+    {
+        const std::vector<BoundaryGradient> edges = s.exitGradient(line);
+        if (edges.empty())
+        {
+            std::cerr << "Warning: exitGradient line '" << name
+                      << "' of system/seepPotentialDict lies on no boundary of the soil: nothing written for it\n";
+            continue;
+        }
+        const BoundaryGradient* top = &edges.front();
+        for (const BoundaryGradient& e : edges)
+        {
+            const double ic = d.zones[std::size_t(e.zone)].criticalGradient;
+            exits << name << ' ' << e.distance << ' ' << 0.5 * (e.a[0] + e.b[0]) << ' ' << 0.5 * (e.a[1] + e.b[1])
+                  << ' ' << e.normal << ' ' << ic << '\n';
+            if (e.normal > top->normal) top = &e;
+        }
+        const SteadyZone& z = d.zones[std::size_t(top->zone)];
+        summary << "exitGradient." << name << ' ' << top->normal << "   # the largest, at ("
+                << 0.5 * (top->a[0] + top->b[0]) << ' ' << 0.5 * (top->a[1] + top->b[1]) << ") in " << z.name << "\n"
+                << "criticalGradient." << name << ' ' << z.criticalGradient << "   # (rho_s/rho_w - 1)(1 - n) of "
+                << z.name << "\n"
+                << "heaveSafety." << name << ' ' << z.criticalGradient / top->normal
+                << "   # critical gradient / exit gradient\n";
+    }
     summary << "iterations       " << s.iterations << "\n"
             << "residual         " << s.residual << "\n"
             << "seconds          " << seconds << "\n";
 
+    if (!c.exitLines.empty())
+        writeFileAtomically(dir / "exitGradient.dat", exits.str());
+    else
+        std::filesystem::remove(dir / "exitGradient.dat");
     writeMeshSolutionFile(dir / "head.vtu", s, c.rho0, c.g);
     writeFlowNet(dir, s, d.meshSize);
     std::filesystem::remove(dir / "head.vti"); // a grid method's solution, now stale

@@ -43,8 +43,8 @@ int runFiniteElement(const Arguments& args, SeepageCase& c)
               << "Solved in " << seconds << " s (" << s.iterations << " iterations)\n";
     const auto dir = args.caseDir / "postProcessing/seepPotentialFoam";
     writeFiniteElementSolution(dir, c, s, seconds);
-    std::cout << "Written " << dir.string()
-              << "/{freeSurface.xy, seepage.dat, head.vtu, flowNet.dat, boundary.xy}\n\nEnd\n";
+    std::cout << "Written " << dir.string() << "/{freeSurface.xy, seepage.dat, head.vtu, flowNet.dat, boundary.xy"
+              << (c.exitLines.empty() ? "" : ", exitGradient.dat") << "}\n\nEnd\n";
     return 0;
 }
 

@@ -63,6 +63,9 @@ public:
         z.Kminor = z.Kmajor * zone.anisotropy; // across it
         z.angle = zone.beddingAngle;
         z.b = zone.drag.quadratic / g;
+        // heave: the buoyant weight of the soil, (rho_s - rho_w)(1 - n) g, against the seepage force
+        // rho_w g i per unit volume
+        z.criticalGradient = zone.partialDensity / c.eos.rho0 - (1.0 - zone.porosity);
         build.domain.zones.push_back(z);
         build.solid.push_back(region);
     }
