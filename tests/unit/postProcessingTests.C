@@ -185,9 +185,10 @@ TEST(FunctionObjects, ANewTypeIsOneClassAndOneRegistration)
     EXPECT_EQ(count->name(), "n");
     EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCount; bogus 1; }"); }),
               "system/controlDict:1: unknown keyword 'bogus'; valid keywords: type, writeControl, writeInterval");
-    EXPECT_EQ(test::inputErrorOf([&] { make("n { type testWaterCont; }"); }),
-              "system/controlDict:1: keyword 'type': unknown value 'testWaterCont'; did you mean 'testWaterCount'? "
-              "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, sets, testWaterCount, waterBalance)");
+    EXPECT_EQ(
+        test::inputErrorOf([&] { make("n { type testWaterCont; }"); }),
+        "system/controlDict:1: keyword 'type': unknown value 'testWaterCont'; did you mean 'testWaterCount'? "
+        "(valid: flowRate, freeSurface, probes, referenceError, sectionFlow, sets, testWaterCount, waterBalance)");
 }
 
 // waterBalance: the domain's water against what crossed the planes. A particle that goes out
