@@ -151,3 +151,57 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
               << "; seepPotentialFoam " << q << "; head fall across the pile " << fall << " m (" << feFall << ")\n";
     EXPECT_TRUE(c.nothingLost());
 }
+
+// tutorials/seepage/sheetPileCofferdam, 8 s of it (steady after about 5 s): one side of a
+// cofferdam, the river 1 m over the ground outside, the excavation inside dug 2 m and pumped dry
+// from its floor (a drain). seepPotentialFoam: what enters from the river is pumped from the floor
+// (imbalance to the solver's tolerance), the exit gradient on the floor beside the pile and the
+// safety against heave, the layer's critical gradient 1.155 over it. SPH: no particle crosses the
+// pile, water is pumped, the water balance is closed, and the head falls across the pile by at
+// least 90 % of the reference's fall there (measured 110 %). The pumping rate is printed beside
+// the reference's, not asserted (10-18 % short, docs/accuracy.md, as for the pile in a layer).
+TEST(SheetPile, CofferdamTutorial)
+{
+    CaseRun c("tutorials/seepage/sheetPileCofferdam", "sheetPileCofferdam");
+    c.append("system/controlDict", "endTime 8;\nwriteInterval 8;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    const double q = c.steadyValue("discharge");
+    EXPECT_GT(q, 0.0);
+    EXPECT_NEAR(c.steadyValue("outflow.pumpedFloor"), q, 1e-6 * q);
+    const double exit = c.steadyValue("exitGradient.floor");
+    EXPECT_GT(exit, 0.0);
+    EXPECT_NEAR(c.steadyValue("criticalGradient.floor"), 1.855 - 0.7, 1e-12); // 1855/1000 - (1 - 0.3)
+    EXPECT_NEAR(c.steadyValue("heaveSafety.floor"), 1.155 / exit, 1e-8);
+
+    const auto id0 = readLabelField(c.dir() / "0/id"), id8 = readLabelField(c.dir() / "8/id");
+    const auto x0 = readVectorField(c.dir() / "0/positions"), x8 = readVectorField(c.dir() / "8/positions");
+    const auto type8 = readLabelField(c.dir() / "8/type");
+    std::map<long, Vector3> start;
+    for (std::size_t i = 0; i < id0.size(); ++i) start[id0[i]] = x0[i];
+    long crossed = 0, followed = 0;
+    for (std::size_t i = 0; i < id8.size(); ++i)
+    {
+        const auto s = start.find(id8[i]);
+        if (type8[i] != 0 || s == start.end() || s->second[1] < -3.5) continue; // round the tip: over 2 m
+        ++followed;
+        crossed += (s->second[0] < 0) != (x8[i][0] < 0);
+    }
+    EXPECT_GT(followed, 1000);
+    EXPECT_EQ(crossed, 0);
+
+    const auto rates = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
+    const double pumped = CaseRun::mean(rates, 4, 4.0, 8.0); // the pumpedFloor column
+    EXPECT_GT(pumped, 0.0);
+    const auto balance = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    EXPECT_LT(std::abs(balance.back()[4]), 1e-9);
+
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    const auto feHead = [&](double x, double y) { return y + fe.pressureHeadAt({x, y}); };
+    const double feFall = feHead(-0.1, -3) - feHead(0.1, -3);
+    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
+    const double fall = CaseRun::mean(h, 1, 4.0, 8.0) - CaseRun::mean(h, 2, 4.0, 8.0);
+    EXPECT_GT(fall, 0.9 * feFall);
+    std::cout << "pumping rate " << pumped << " m2/s (seepPotentialFoam " << q << "), head fall across the pile "
+              << fall << " m (" << feFall << "), exit gradient " << exit << ", safety against heave "
+              << c.steadyValue("heaveSafety.floor") << "\n";
+}

@@ -66,9 +66,24 @@ void writeFlowNet(const std::filesystem::path& dir, const FiniteElementSolution&
     const double cell = std::max({0.5 * meshSize, (hi[0] - lo[0]) / 400.0, (hi[1] - lo[1]) / 400.0});
     const int nx = int(std::ceil((hi[0] - lo[0]) / cell)), ny = int(std::ceil((hi[1] - lo[1]) / cell));
     std::ostringstream net;
-    net << "# x y h streamFunction   (nan where dry or outside the soil; a row of x for each y)\n"
+    net << "# x y h streamFunction   (nan where dry, outside the soil or beside a sheet pile; a row of x for each "
+           "y)\n"
         << std::setprecision(8);
     std::array<double, 3> w{};
+    // a cell either side of a sheet pile is left out: the head jumps across it, and contours drawn
+    // through the jump would cross the pile
+    std::vector<std::array<Point2, 2>> piles;
+    for (const SeepageBoundaryEdge& e : s.mesh.boundary)
+        if (e.kind == BoundaryKind::SheetPile) piles.push_back({s.nodes[e.nodes[0]], s.nodes[e.nodes[1]]});
+    const auto besidePile = [&](const Point2& p) {
+        for (const auto& [a, b] : piles)
+        {
+            const double dx = b[0] - a[0], dy = b[1] - a[1];
+            const double u = std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+            if (std::hypot(p[0] - a[0] - u * dx, p[1] - a[1] - u * dy) < cell) return true;
+        }
+        return false;
+    };
     for (int j = 0; j <= ny; ++j)
     {
         const double y = std::min(hi[1], lo[1] + j * cell);
@@ -77,7 +92,7 @@ void writeFlowNet(const std::filesystem::path& dir, const FiniteElementSolution&
             const Point2 p{std::min(hi[0], lo[0] + i * cell), y};
             const int t = s.locator.locate(s.nodes, s.triangles, p, w);
             double h = std::nan(""), psi = std::nan("");
-            if (t >= 0)
+            if (t >= 0 && !besidePile(p))
             {
                 const auto& tri = s.triangles[std::size_t(t)];
                 double ph = 0.0, hh = 0.0, ss = 0.0;
@@ -175,9 +190,10 @@ void writeFiniteElementSolution(const std::filesystem::path& dir, const SeepageC
         }
         const SteadyZone& z = d.zones[std::size_t(top->zone)];
         summary << "exitGradient." << name << ' ' << top->normal << "   # the largest, at ("
-                << 0.5 * (top->a[0] + top->b[0]) << ' ' << 0.5 * (top->a[1] + top->b[1]) << ") in " << z.name << "\n"
-                << "criticalGradient." << name << ' ' << z.criticalGradient << "   # (rho_s/rho_w - 1)(1 - n) of "
+                << 0.5 * (top->a[0] + top->b[0]) << ' ' << 0.5 * (top->a[1] + top->b[1]) << "), in soil block "
                 << z.name << "\n"
+                << "criticalGradient." << name << ' ' << z.criticalGradient
+                << "   # (rho_s/rho_w - 1)(1 - n) of soil block " << z.name << "\n"
                 << "heaveSafety." << name << ' ' << z.criticalGradient / top->normal
                 << "   # critical gradient / exit gradient\n";
     }
