@@ -22,7 +22,7 @@ Description
     side's water, as the mirror of an ordinary wall's lattice; round the tip it sees, behind the
     pile, the images of the water it sees below the tip, so the kernel is whole wherever a is
     (fixed dummies beside the line, tried first, leave the view from round the tip either empty or
-    full of water at rest: the tip then drew the flow round it to 80 % of the reference's).
+    full of water at rest: a head dip, or a cavity, at the tip).
 
     An end of a segment on an ordinary dummy wall (within dp of one of its particles: a pile on
     an impervious base, a partition from a wall) is carried on into that wall by the support, for
