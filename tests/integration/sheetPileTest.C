@@ -27,6 +27,26 @@ std::pair<long, long> sides(const CaseRun& c, const std::string& time, double x)
 
 const std::string probes = "(1 0.05 0)\n            (1 0.5 0)\n            (1 0.9 0)";
 
+// Of the water particles of time directory `time` that were in the start's (time 0) above
+// `above`: how many there are still, and how many are on the other side of x = 0 now.
+std::pair<long, long> followedAndCrossed(const CaseRun& c, const std::string& time, double above)
+{
+    const auto id0 = readLabelField(c.dir() / "0/id"), id = readLabelField(c.dir() / time / "id");
+    const auto x0 = readVectorField(c.dir() / "0/positions"), x = readVectorField(c.dir() / time / "positions");
+    const auto type = readLabelField(c.dir() / time / "type");
+    std::map<long, Vector3> start;
+    for (std::size_t i = 0; i < id0.size(); ++i) start[id0[i]] = x0[i];
+    long crossed = 0, followed = 0;
+    for (std::size_t i = 0; i < id.size(); ++i)
+    {
+        const auto s = start.find(id[i]);
+        if (type[i] != 0 || s == start.end() || s->second[1] < above) continue;
+        ++followed;
+        crossed += (s->second[0] < 0) != (x[i][0] < 0);
+    }
+    return {followed, crossed};
+}
+
 } // namespace
 
 // The tank 2 m wide split at x = 1 by a pile from the base to above the water, 1 m of water on its
@@ -123,19 +143,7 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
     EXPECT_NEAR(c.steadyValue("criticalGradient.downstream"), 1.155, 1e-12);
     EXPECT_NEAR(c.steadyValue("heaveSafety.downstream"), 1.155 / c.steadyValue("exitGradient.downstream"), 1e-8);
 
-    const auto id0 = readLabelField(c.dir() / "0/id"), id3 = readLabelField(c.dir() / "3/id");
-    const auto x0 = readVectorField(c.dir() / "0/positions"), x3 = readVectorField(c.dir() / "3/positions");
-    const auto type3 = readLabelField(c.dir() / "3/type");
-    std::map<long, Vector3> start;
-    for (std::size_t i = 0; i < id0.size(); ++i) start[id0[i]] = x0[i];
-    long crossed = 0, followed = 0;
-    for (std::size_t i = 0; i < id3.size(); ++i)
-    {
-        const auto s = start.find(id3[i]);
-        if (type3[i] != 0 || s == start.end() || s->second[1] < -0.5) continue;
-        ++followed;
-        crossed += (s->second[0] < 0) != (x3[i][0] < 0);
-    }
+    const auto [followed, crossed] = followedAndCrossed(c, "3", -0.5);
     EXPECT_GT(followed, 900);
     EXPECT_EQ(crossed, 0);
 
@@ -173,19 +181,7 @@ TEST(SheetPile, CofferdamTutorial)
     EXPECT_NEAR(c.steadyValue("criticalGradient.floor"), 1.855 - 0.7, 1e-12); // 1855/1000 - (1 - 0.3)
     EXPECT_NEAR(c.steadyValue("heaveSafety.floor"), 1.155 / exit, 1e-8);
 
-    const auto id0 = readLabelField(c.dir() / "0/id"), id8 = readLabelField(c.dir() / "8/id");
-    const auto x0 = readVectorField(c.dir() / "0/positions"), x8 = readVectorField(c.dir() / "8/positions");
-    const auto type8 = readLabelField(c.dir() / "8/type");
-    std::map<long, Vector3> start;
-    for (std::size_t i = 0; i < id0.size(); ++i) start[id0[i]] = x0[i];
-    long crossed = 0, followed = 0;
-    for (std::size_t i = 0; i < id8.size(); ++i)
-    {
-        const auto s = start.find(id8[i]);
-        if (type8[i] != 0 || s == start.end() || s->second[1] < -3.5) continue; // round the tip: over 2 m
-        ++followed;
-        crossed += (s->second[0] < 0) != (x8[i][0] < 0);
-    }
+    const auto [followed, crossed] = followedAndCrossed(c, "8", -3.5); // round the tip: over 2 m
     EXPECT_GT(followed, 1000);
     EXPECT_EQ(crossed, 0);
 
