@@ -152,7 +152,9 @@ struct ThinWallNeighbours
             });
             sys.wallCells.forEachCandidate(xm, [&](int b) {
                 const auto j = std::size_t(b);
-                image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], t.reflect(walls.vNoSlip[j], k));
+                // a dummy's image shows the viscous term the dummy's no-slip velocity, mirrored (image()
+                // reverses what it is given: the no-slip image of water)
+                image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], -t.reflect(walls.vNoSlip[j], k));
             });
         }
     }
