@@ -27,6 +27,20 @@ std::pair<long, long> sides(const CaseRun& c, const std::string& time, double x)
 
 const std::string probes = "(1 0.05 0)\n            (1 0.5 0)\n            (1 0.9 0)";
 
+// The fall in head across a pile at height y, between points dx either side of it: the SPH run's
+// (the first two probes stand there, h means over t0 .. t1) and seepPotentialFoam's (head.vtu).
+struct HeadFall
+{
+    double sph, reference;
+};
+HeadFall headFallAcross(const CaseRun& c, double dx, double y, double t0, double t1)
+{
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
+    return {CaseRun::mean(h, 1, t0, t1) - CaseRun::mean(h, 2, t0, t1),
+            fe.pressureHeadAt({-dx, y}) - fe.pressureHeadAt({dx, y})}; // h = y + pressure head, same y
+}
+
 // Of the water particles of time directory `time` that were in the start's (time 0) above
 // `above`: how many there are still, and how many are on the other side of x = 0 now.
 std::pair<long, long> followedAndCrossed(const CaseRun& c, const std::string& time, double above)
@@ -147,11 +161,7 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
     EXPECT_GT(followed, 900);
     EXPECT_EQ(crossed, 0);
 
-    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
-    const auto feHead = [&](double x, double y) { return y + fe.pressureHeadAt({x, y}); };
-    const double feFall = feHead(-0.05, -0.5) - feHead(0.05, -0.5);
-    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
-    const double fall = CaseRun::mean(h, 1, 0.5, 3.0) - CaseRun::mean(h, 2, 0.5, 3.0);
+    const auto [fall, feFall] = headFallAcross(c, 0.05, -0.5, 0.5, 3.0);
     EXPECT_GT(fall, 0.9 * feFall);
     const auto sections = CaseRun::readTable(c.dir() / "postProcessing/sections/0/sectionFlow.dat");
     std::cout << "discharge under the tip " << CaseRun::mean(sections, 1, 0.5, 3.0) << " m2/s, through the ground "
@@ -191,11 +201,7 @@ TEST(SheetPile, CofferdamTutorial)
     const auto balance = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
     EXPECT_LT(std::abs(balance.back()[4]), 1e-9);
 
-    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
-    const auto feHead = [&](double x, double y) { return y + fe.pressureHeadAt({x, y}); };
-    const double feFall = feHead(-0.1, -3) - feHead(0.1, -3);
-    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
-    const double fall = CaseRun::mean(h, 1, 4.0, 8.0) - CaseRun::mean(h, 2, 4.0, 8.0);
+    const auto [fall, feFall] = headFallAcross(c, 0.1, -3.0, 4.0, 8.0);
     EXPECT_GT(fall, 0.9 * feFall);
     std::cout << "pumping rate " << pumped << " m2/s (seepPotentialFoam " << q << "), head fall across the pile "
               << fall << " m (" << feFall << "), exit gradient " << exit << ", safety against heave "
