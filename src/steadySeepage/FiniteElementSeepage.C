@@ -428,7 +428,7 @@ FiniteElementSolution Solver::run()
     std::vector<int> switches(nn_, 0);
     std::vector<double> trial(nn_), rTrial;
     const double cap = c_.maxHeadStep * Hs_;
-    int changed = 1, stalled = 0, it = 0;
+    int changed = 1, stalled = 0, it = 0, shortSteps = 0;
     double res = 0, best = 1e300, relaxation = c_.relaxation;
     for (;; ++it)
     {
@@ -468,6 +468,8 @@ FiniteElementSolution Solver::run()
             // linearisation, at the edge of a degenerate wet region, otherwise takes wild steps)
             assemble(h_, r_, true, true);
             r0 = freeNorm(r_, false);
+            double bestNorm = r0, bestAlpha = 0;
+            std::vector<double> bestTrial;
             std::vector<double> values;
             for (double mu : {0.0, 1e-3, 1e-2, 1e-1, 1.0})
             {
@@ -484,12 +486,32 @@ FiniteElementSolution Solver::run()
                 {
                     for (int i = 0; i < nn_; ++i) trial[i] = h_[i] + alpha * dh[i];
                     assemble(trial, rTrial, false, false);
-                    if (freeNorm(rTrial, false) <= (1 - 1e-4 * alpha) * r0) break;
+                    const double rn = freeNorm(rTrial, false);
+                    if (rn <= (1 - 1e-4 * alpha) * r0)
+                    {
+                        if (rn < bestNorm)
+                        {
+                            bestNorm = rn;
+                            bestAlpha = alpha;
+                            bestTrial = trial;
+                        }
+                        break;
+                    }
                 }
-                newton = alpha >= 1.0 / 16;
-                if (newton) break;
+                // a full or half step is taken at once, and so is a shorter one unless the last two
+                // were short too: then the shifts are tried, and the step lowering the residual most
+                // taken (Newton's direction at a stall barely descends: steps of 1/16 each lowering
+                // the residual by 1e-4 of it, for hundreds of iterations, on a zoned dam)
+                if (bestAlpha > 0 && (alpha >= 0.5 || shortSteps < 2)) break;
             }
-            if (newton) h_.swap(trial);
+            newton = bestAlpha > 0;
+            if (newton)
+            {
+                h_.swap(bestTrial);
+                alpha = bestAlpha;
+                shortSteps = alpha >= 0.5 ? 0 : shortSteps + 1;
+                assemble(h_, rTrial, false, false);
+            }
         }
         if (!newton)
         {
