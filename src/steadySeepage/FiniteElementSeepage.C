@@ -694,6 +694,7 @@ void Solver::freeSurface()
     // a crossing point: on an edge (a, b), or at a node when p = 0 there
     std::map<std::pair<int, int>, int> pointOf;
     std::vector<Point2> pts;
+    std::vector<int> atNode; // the node a crossing point is, or -1 on an edge
     auto crossing = [&](int a, int b) {
         // a wet, b dry
         std::pair<int, int> key = p[a] == 0 ? std::make_pair(a, a) : std::make_pair(std::min(a, b), std::max(a, b));
@@ -702,9 +703,14 @@ void Solver::freeSurface()
         const double t = p[a] / (p[a] - p[b]);
         const Point2 &xa = out_.nodes[a], &xb = out_.nodes[b];
         pts.push_back({xa[0] + t * (xb[0] - xa[0]), xa[1] + t * (xb[1] - xa[1])});
+        atNode.push_back(p[a] == 0 ? a : -1);
         pointOf.emplace(key, int(pts.size() - 1));
         return int(pts.size() - 1);
     };
+    // a drain's boundary holds p = 0 under dry soil as well: a segment from one of its nodes to
+    // another runs along the drain, not along a water table, and is left out (the free surface
+    // ends where it meets the drain)
+    auto onDrain = [&](int k) { return atNode[k] >= 0 && out_.condition[atNode[k]] == NodeCondition::Drain; };
     std::vector<std::array<int, 2>> segs;
     for (const auto& t : out_.triangles)
     {
@@ -716,7 +722,7 @@ void Solver::freeSurface()
             if (wa == wb) continue;
             ends[n++] = wa ? crossing(a, b) : crossing(b, a);
         }
-        if (n == 2 && ends[0] != ends[1]) segs.push_back({ends[0], ends[1]});
+        if (n == 2 && ends[0] != ends[1] && !(onDrain(ends[0]) && onDrain(ends[1]))) segs.push_back({ends[0], ends[1]});
     }
     // chain: walk from the ends (points of one segment) first, then round the closed loops
     std::vector<std::vector<int>> at(pts.size());
