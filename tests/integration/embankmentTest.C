@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "MeshSolutionFile.H"
+
 using namespace seep;
 using namespace seep::test;
 
@@ -54,6 +56,63 @@ TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
         return std::vector<double>(5, 0.0);
     };
     EXPECT_NEAR((at(80.0)[2] - at(40.0)[2]) / 40.0, q, 0.075 * q);
+    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
+    EXPECT_TRUE(c.nothingLost());
+}
+
+namespace {
+
+// The total head of seepPotentialFoam's solution (head.vtu) at a point of the soil.
+double referenceHead(const CaseRun& c, const Point2& x)
+{
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    return x[1] + fe.pressureHeadAt(x);
+}
+
+} // namespace
+
+// tutorials/seepage/zonedDam (5 m high, 2:1 slopes, a core of K = 0.1 m/s between shells of
+// 1 m/s, a toe drain under the downstream toe, reservoir 4.5 m, no tail water) at dp = 0.4 m for
+// 40 s from seepPotentialFoam's steady state. The reference: water conserved, all of it into the
+// drain (the drain keeps the surface off the downstream slope), the head below the reservoir's
+// level at every probe. The run: it stays at the reference (surface and pore pressure head within
+// dp/2 RMS, as for the homogeneous dam), the core holds the head (each probe's head, in the
+// upstream shell, the core and the downstream shell, within dp/2 of the reference's), the
+// discharge through a section in each zone and into the drain within 7.5 % (measured on
+// 2026-12-15, means over 10-40 s: see docs/accuracy.md; -1 % at dp = 0.2), the balance closed.
+TEST(Embankment, ZonedDamWithCoreAndToeDrain)
+{
+    const double dp = 0.4, H1 = 4.5;
+    CaseRun c("tutorials/seepage/zonedDam", "zonedDam");
+    c.append("system/blockParticlesDict", "dp 0.4;");
+    c.append("system/controlDict", "endTime 40;\nwriteInterval 20;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+
+    const double q = c.steadyValue("discharge");
+    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
+    EXPECT_NEAR(c.steadyValue("outflow.toeDrain"), q, 1e-6 * q);
+    EXPECT_NEAR(c.steadyValue("seepageFace"), 0.0, 1e-6 * q);
+
+    const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
+    EXPECT_LT(CaseRun::mean(e, 1, 10.0, 40.0), 0.5 * dp);
+    EXPECT_LT(CaseRun::mean(e, 5, 10.0, 40.0), 0.5 * dp);
+
+    const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
+    const Point2 probes[] = {{6, 0.5}, {11, 0.5}, {14.5, 0.3}}; // system/controlDict's
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        const double ref = referenceHead(c, probes[k]), sph = CaseRun::mean(h, k + 1, 10.0, 40.0);
+        EXPECT_LT(ref, H1);
+        EXPECT_NEAR(sph, ref, 0.5 * dp) << "probe " << k;
+        std::cout << "probe " << k << ": h " << sph << " m (seepPotentialFoam " << ref << ")\n";
+    }
+    EXPECT_GT(referenceHead(c, probes[0]) - referenceHead(c, probes[2]), 0.5 * H1); // the core holds the head
+
+    const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 10.0, 40.0), q, 0.075 * q) << "section " << k;
+    const auto r = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
+    EXPECT_NEAR(CaseRun::mean(r, 3, 10.0, 40.0), q, 0.075 * q); // the toeDrain column
+    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
     EXPECT_LT(std::abs(b.back()[4]), 1e-9);
     EXPECT_TRUE(c.nothingLost());
 }
