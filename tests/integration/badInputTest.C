@@ -189,3 +189,53 @@ TEST(BadInput, BadGeometryStopsWithItsLineAndTouchesNothing)
         for (const auto& [name, text] : before) EXPECT_TRUE(after.count(name)) << name << " was removed";
     }
 }
+
+// seepPotentialDict's lines (exitGradient, sections) broken one way at a time on the dam with a
+// cut-off: one point, a dictionary in place of a line, not a dictionary, asked of a grid method.
+// seepPotentialFoam stops with exit code 1, the error naming system/seepPotentialDict, the line
+// of the entry and what it must be, and writes nothing.
+TEST(BadInput, SeepPotentialDictLinesNameTheirEntry)
+{
+    CaseRun c("tutorials/seepage/damOnFoundation", "badSeepPotentialDict");
+    const std::string sections = "    foundation       ((9 -4) (9 0));     // under the crest";
+    struct Break
+    {
+        std::string from, to, expected;
+    };
+    std::vector<Break> breaks{
+        {sections, "    foundation       ((9 -4));",
+         "each line of sections is its points across the flow, two or more"},
+        {sections, "    foundation       { a 1; }", "foundation ((x0 y0) (x1 y1));"},
+        {"    downstreamGround ((19 0) (28 0));", "    downstreamGround ((19 0) (28));",
+         "each line of exitGradient is its points along the boundary"},
+        {"method          finiteElement;  // the cross-section as it is: zones, walls, reservoirs over the ground\n"
+         "meshSize        0.1;            // m, element edge length",
+         "method          Baiocchi;", "exitGradient is written by the finiteElement method, not by Baiocchi"},
+    };
+    const fs::path dict = c.dir() / "system/seepPotentialDict",
+                   log = c.dir().parent_path() / "badSeepPotentialDict.log";
+    const std::string original = CaseRun::readText(dict);
+    // the whole sections dictionary, replaced by a line
+    const auto from = original.find("sections "), to = original.find("}\n", from);
+    ASSERT_NE(to, std::string::npos);
+    breaks.push_back(
+        {original.substr(from, to + 2 - from), "sections ((9 -4) (9 0));\n", "sections is a dictionary of lines"});
+    for (const Break& b : breaks)
+    {
+        SCOPED_TRACE(b.to);
+        const auto at = original.find(b.from);
+        ASSERT_NE(at, std::string::npos) << b.from;
+        std::string broken = original;
+        broken.replace(at, b.from.size(), b.to);
+        std::ofstream(dict) << broken;
+        const std::string cmd = std::string(SEEPSPH_BIN_DIR) + "/seepPotentialFoam -case " + c.dir().string() + " > " +
+                                log.string() + " 2>&1";
+        const int status = std::system(cmd.c_str());
+        const std::string output = CaseRun::readText(log);
+        EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << output;
+        EXPECT_NE(output.find(dict.string() + ":"), std::string::npos) << output;
+        EXPECT_NE(output.find(b.expected), std::string::npos) << output;
+        EXPECT_FALSE(fs::exists(c.dir() / "postProcessing")) << output;
+    }
+    std::ofstream(dict) << original;
+}

@@ -116,3 +116,85 @@ TEST(Embankment, ZonedDamWithCoreAndToeDrain)
     EXPECT_LT(std::abs(b.back()[4]), 1e-9);
     EXPECT_TRUE(c.nothingLost());
 }
+
+// tutorials/seepage/damOnFoundation (a dam 4 m high of K = 0.01 m/s on a sand foundation 4 m deep
+// of 0.1 m/s, reservoir 3.5 m, tail water 1 m, a cut-off wall 0.8 m thick to 60 % of the
+// foundation's depth under the dam's upstream part) at dp = 0.2 m for 6 s from seepPotentialFoam's
+// steady state. The reference: water conserved; the sections through the foundation and the dam
+// under the crest carry the discharge between them (the discrete flux is continuous only weakly:
+// within 0.1 %, as in finiteElementSeepageTests); the wall passes less water and lowers the exit
+// gradient beyond the toe (the same case without it, solved here too). The run (measured on
+// 2026-12-15, means over 2-6 s; the tutorial's 20 s: docs/accuracy.md): surface within dp/2 RMS
+// (measured 0.034 m); the discharge under the crest, foundation and dam together, within 5 % as
+// the Darcy dam's (measured +0.2 %); up through the ground beyond the toe within 10 % (measured
+// +6.5 %: the sections swing by +-8 % over some 10 s); the pore pressure head within 2 % of the
+// deepest water's depth, 7.5 m (issue 15's pressure bias: measured 0.113 m RMS); the exit gradient
+// 1 m beyond the toe from the head along a vertical there (the `sets` line), over its top 0.6 m,
+// within a third of the reference's same difference (measured 0.094 against 0.083: the SPH heads'
+// bias grows with depth); under the wall's foot the discharge is printed, not asserted (2-10 %
+// short: the flow under structures, docs/accuracy.md). Nothing enters the walls; the balance
+// closes.
+TEST(Embankment, OnAFoundationWithACutOffWall)
+{
+    const double dp = 0.2, depth = 3.5 + 4.0;
+    CaseRun without("tutorials/seepage/damOnFoundation", "damOnFoundationWithoutCutoff");
+    without.replace("system/blockParticlesDict",
+                    "cutoffFoot      -2.4;           // m, the cut-off wall's foot: 60 % of the foundation's depth\n",
+                    "");
+    without.replace(
+        "system/blockParticlesDict",
+        "    cutoff                      // a slurry trench: impervious, from its foot into the dam's base\n"
+        "    {\n        type    wall;\n        box     (2 $cutoffFoot) (2.8 0.4);\n    }\n",
+        "");
+    ASSERT_TRUE(without.runs({"seepPotentialFoam"}));
+    CaseRun c("tutorials/seepage/damOnFoundation", "damOnFoundation");
+    c.append("system/controlDict", "endTime 6;\nwriteInterval 2;");
+    c.replace("system/controlDict", "        writeInterval   5;\n        sets",
+              "        writeInterval   2;\n        sets");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+
+    const double q = c.steadyValue("discharge");
+    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
+    const double foundation = c.steadyValue("section.foundation"), dam = c.steadyValue("section.dam");
+    EXPECT_NEAR(foundation + dam, q, 1e-3 * q);
+    EXPECT_GT(foundation, 5 * dam); // the foundation ten times more pervious carries most of it
+    EXPECT_LT(q, without.steadyValue("discharge"));
+    EXPECT_LT(c.steadyValue("exitGradient.downstreamGround"), without.steadyValue("exitGradient.downstreamGround"));
+
+    const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
+    EXPECT_LT(CaseRun::mean(e, 1, 2.0, 6.0), 0.5 * dp);
+    EXPECT_LT(CaseRun::mean(e, 5, 2.0, 6.0), 0.02 * depth);
+    const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    const double underFoot = CaseRun::mean(s, 1, 2.0, 6.0),
+                 crest = CaseRun::mean(s, 2, 2.0, 6.0) + CaseRun::mean(s, 3, 2.0, 6.0),
+                 ground = CaseRun::mean(s, 4, 2.0, 6.0);
+    EXPECT_NEAR(crest, q, 0.05 * q);
+    const double groundRef = c.steadyValue("section.downstreamGround");
+    EXPECT_NEAR(ground, groundRef, 0.1 * groundRef);
+
+    // the exit gradient over the top 0.6 m at x = 19 (the `toe` set: y = -0.1, -0.3, ...)
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    const auto feHead = [&](double y) { return y + fe.pressureHeadAt({19.0, y}); };
+    const double feExit = (feHead(-0.7) - feHead(-0.1)) / 0.6;
+    double sphExit = 0;
+    int n = 0;
+    for (const char* t : {"2", "4", "6"})
+    {
+        const auto rows = CaseRun::readTable(c.dir() / "postProcessing/lines" / t / "toe_p_h.xy");
+        ASSERT_GE(rows.size(), 4u);
+        sphExit += (rows[3][2] - rows[0][2]) / 0.6; // h at 0.6 m below the top point minus h at it
+        ++n;
+    }
+    sphExit /= n;
+    EXPECT_NEAR(sphExit, feExit, feExit / 3);
+    std::cout << "discharge under the crest " << crest << " m2/s (seepPotentialFoam " << q
+              << "), up through the ground " << ground << " (" << groundRef << "), under the wall's foot " << underFoot
+              << " (" << c.steadyValue("section.underCutoff") << "); exit gradient at x = 19 over 0.6 m " << sphExit
+              << " (" << feExit << "; seepPotentialFoam's at the ground "
+              << c.steadyValue("exitGradient.downstreamGround")
+              << "); without the wall: " << without.steadyValue("discharge") << " m2/s, exit gradient "
+              << without.steadyValue("exitGradient.downstreamGround") << "\n";
+    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
+    EXPECT_TRUE(c.nothingLost());
+}

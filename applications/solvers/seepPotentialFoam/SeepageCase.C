@@ -84,13 +84,35 @@ void readRectangle(const Dictionary& blocks, const CaseSettings& settings, const
 }
 
 // system/seepPotentialDict, if the case has one (read into d).
+// A dictionary `key` of named polylines, each two points or more (none if `key` is absent).
+std::vector<std::pair<std::string, std::vector<Point2>>> namedLines(const Dictionary& d, const std::string& key,
+                                                                    const std::string& where,
+                                                                    const std::string& example)
+{
+    std::vector<std::pair<std::string, std::vector<Point2>>> out;
+    if (!d.found(key)) return out;
+    if (!d.isDict(key)) d.fail(key, key + " is a dictionary of lines: " + key + " { " + example + "; }");
+    const Dictionary& lines = d.subDict(key);
+    for (const Entry& e : lines.entries())
+    {
+        const std::string usage =
+            "each line of " + key + " is its points " + where + ", two or more: " + e.keyword + " ((x0 y0) (x1 y1));";
+        if (e.isDict()) lines.fail(e.keyword, usage);
+        std::vector<Point2> points;
+        for (const Vertex& v : readPoints(lines, e.keyword, usage)) points.push_back(v.x);
+        if (points.size() < 2) lines.fail(e.keyword, usage);
+        out.emplace_back(e.keyword, points);
+    }
+    return out;
+}
+
 void readControls(const std::filesystem::path& caseDir, SeepageCase& c, std::optional<Dictionary>& controls)
 {
     const auto controlsFile = caseDir / "system/seepPotentialDict";
     if (!std::filesystem::exists(controlsFile)) return;
     controls = Dictionary::readFile(controlsFile);
     const Dictionary& d = *controls;
-    d.checkKeywords({"cells", "method", "meshSize", "tolerance", "maxIterations", "exitGradient"});
+    d.checkKeywords({"cells", "method", "meshSize", "tolerance", "maxIterations", "exitGradient", "sections"});
     c.method = d.getWordOrDefault("method", {"finiteElement", "trialSurface", "Baiocchi"}, "finiteElement");
     if (c.finiteElement())
     {
@@ -106,30 +128,14 @@ void readControls(const std::filesystem::path& caseDir, SeepageCase& c, std::opt
             d.fail("tolerance", "tolerance is a small positive number (a flow relative to K H), e.g. 1e-10");
         c.control.maxIterations = d.getOrDefault<int>("maxIterations", c.control.maxIterations);
         if (c.control.maxIterations < 1) d.fail("maxIterations", "maxIterations must be positive");
-        if (d.found("exitGradient"))
-        {
-            if (!d.isDict("exitGradient"))
-                d.fail("exitGradient",
-                       "exitGradient is a dictionary of lines: exitGradient { ground ((x0 y0) (x1 y1)); }");
-            const Dictionary& lines = d.subDict("exitGradient");
-            for (const Entry& e : lines.entries())
-            {
-                const std::string usage =
-                    "each line of exitGradient is its points along the boundary, two or more: " + e.keyword +
-                    " ((x0 y0) (x1 y1));";
-                if (e.isDict()) lines.fail(e.keyword, usage);
-                std::vector<Point2> points;
-                for (const Vertex& v : readPoints(lines, e.keyword, usage)) points.push_back(v.x);
-                if (points.size() < 2) lines.fail(e.keyword, usage);
-                c.exitLines.emplace_back(e.keyword, points);
-            }
-        }
+        c.exitLines = namedLines(d, "exitGradient", "along the boundary", "ground ((x0 y0) (x1 y1))");
+        c.sectionLines = namedLines(d, "sections", "across the flow", "underCutoff ((2 -4) (2 -2))");
         return;
     }
     if (d.found("meshSize"))
         d.fail("meshSize", "meshSize sets the elements of finiteElement; " + c.method + " takes cells");
-    if (d.found("exitGradient"))
-        d.fail("exitGradient", "exitGradient is written by the finiteElement method, not by " + c.method);
+    for (const char* key : {"exitGradient", "sections"})
+        if (d.found(key)) d.fail(key, std::string(key) + " is written by the finiteElement method, not by " + c.method);
     if (d.found("cells"))
     {
         const auto cells = d.getNumbers("cells", 2);

@@ -15,6 +15,10 @@ Description
       maxIterations  20000;          per trial exit point (trialSurface); Newton steps (finiteElement)
       exitGradient   { ground ((0 0) (4 0)); }   finiteElement: lines along the boundary whose exit
                                      gradient and safety against heave are written
+      sections       { underCutoff ((2 -4) (2 -2)); }   finiteElement: lines through the soil
+                                     whose discharge is written (seepage.dat section.<name>, m2/s:
+                                     q . n over the saturated part, n to the right of the direction
+                                     of travel, as sectionFlow's lines: drawn upwards counts +x)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -45,6 +49,7 @@ struct SeepageCase
     // finiteElement: lines along the boundary (a downstream ground, a seepage face) whose exit
     // gradient and safety against heave are written (system/seepPotentialDict, exitGradient)
     std::vector<std::pair<std::string, std::vector<Point2>>> exitLines;
+    std::vector<std::pair<std::string, std::vector<Point2>>> sectionLines; // discharge through each
 };
 
 // Throws InputError naming the file, line and keyword of what cannot be solved.

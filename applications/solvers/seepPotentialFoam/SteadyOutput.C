@@ -160,6 +160,9 @@ void writeFiniteElementSolution(const std::filesystem::path& dir, const SeepageC
         summary << "outflow." << d.drains[k].name << ' ' << s.flows.drainOutflow[k] << "\n";
     summary << "seepageFace      " << s.flows.seepageFaceOutflow << "\n"
             << "imbalance        " << s.flows.imbalance << "   # inflows - outflows\n";
+    for (const auto& [name, line] : c.sectionLines)
+        summary << "section." << name << ' ' << s.discharge(line)
+                << "   # through the line of system/seepPotentialDict\n";
     Point2 exit{};
     if (exitPointOf(s, exit))
         summary << "exitPoint        " << exit[0] << ' ' << exit[1]
