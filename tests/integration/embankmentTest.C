@@ -198,3 +198,66 @@ TEST(Embankment, OnAFoundationWithACutOffWall)
     EXPECT_LT(std::abs(b.back()[4]), 1e-9);
     EXPECT_TRUE(c.nothingLost());
 }
+
+// tutorials/seepage/leveeFlood (a levee 3.5 m high of K = 1 m/s, riverside slope 3:1, landside
+// 2:1, a blanket drain 0.5 m thick under the landside part from x = 15.5; the river rises from
+// 1 m to the flood level, 3 m, over 10 s) at dp = 0.4 m for 60 s from the dry levee.
+// The reference at the flood (seepPotentialDict `levelsAt 10`): the same problem as the river held
+// at 3 m (its discharge to rounding), and at levelsAt 0 the river's first level's; all of it into
+// the drain, none out of the landside slope; below the bound Charny's identity gives between the
+// column where the flood meets the slope (x = 9) and the drain's edge, H^2 / (2 (15.5 - 9)), and,
+// as the engineer's check, above Casagrande's basic parabola K (sqrt(d^2 + H^2) - d) from the
+// point 0.3 of the wetted slope in from the waterline (d = 9.2 m: 0.477 m2/s; measured 21 % above
+// it on this flat 3:1 slope). The run: the flood fills the levee before the drain runs (the drain
+// dry at 10 s, the water in the domain growing), then steady: surface and pore pressure head
+// within dp/2 RMS (measured 0.135 and 0.103 m over 40-60 s), the inflow and the drain's discharge
+// within 15 % of the reference: measured -10.4 % (-8.3 % over 40-80 s; -10 % at dp = 0.2, +3.5 %
+// and still rising at 50 s at dp = 0.1, the river standing 0.15 m high over the slope: an SPH
+// defect of flow entering soil through a submerged slope, not explained yet, docs/accuracy.md),
+// 15 % that deficit with half again for its spread. The balance closed.
+TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
+{
+    const double dp = 0.4, H = 3.0;
+    CaseRun c("tutorials/seepage/leveeFlood", "leveeFlood");
+    c.append("system/blockParticlesDict", "dp 0.4;");
+    c.append("system/controlDict", "endTime 60;\nwriteInterval 20;");
+    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    const double q = c.steadyValue("discharge");
+    // the river held at its first level (1 m) and at the flood's (3 m), against the table read at 0 and 10 s
+    for (const auto& [levelsAt, level] : {std::pair{"", "1"}, std::pair{"levelsAt 10;", "3"}})
+    {
+        CaseRun held("tutorials/seepage/leveeFlood", std::string("leveeHeld") + level);
+        held.replace("system/blockParticlesDict", "levelTable ((0 $river) (10 $flood));",
+                     std::string("level ") + level + ";");
+        held.replace("system/blockParticlesDict", "flood           3;              // m, the flood level\n", "");
+        held.replace("system/seepPotentialDict", "levelsAt        10;", "");
+        ASSERT_TRUE(held.runs({"seepPotentialFoam"}));
+        CaseRun table("tutorials/seepage/leveeFlood", std::string("leveeTable") + level);
+        table.replace("system/seepPotentialDict", "levelsAt        10;", levelsAt);
+        ASSERT_TRUE(table.runs({"seepPotentialFoam"}));
+        EXPECT_NEAR(table.steadyValue("discharge"), held.steadyValue("discharge"), 1e-12) << "level " << level;
+    }
+    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
+    EXPECT_NEAR(c.steadyValue("outflow.drain"), q, 1e-6 * q);
+    EXPECT_NEAR(c.steadyValue("seepageFace"), 0.0, 1e-6 * q);
+    const double d = 15.5 - (9.0 - 0.3 * 9.0), casagrande = std::sqrt(d * d + H * H) - d;
+    EXPECT_LT(q, H * H / (2.0 * (15.5 - 9.0)));
+    EXPECT_GT(q, casagrande);
+
+    const auto rates = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
+    EXPECT_EQ(CaseRun::mean(rates, 3, 9.0, 10.0), 0.0); // the drain, before the water reaches it
+    const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
+    EXPECT_LT(CaseRun::mean(e, 1, 40.0, 60.0), 0.5 * dp);
+    EXPECT_LT(CaseRun::mean(e, 5, 40.0, 60.0), 0.5 * dp);
+    const double inflow = CaseRun::mean(rates, 1, 40.0, 60.0), drained = CaseRun::mean(rates, 3, 40.0, 60.0);
+    EXPECT_NEAR(inflow, q, 0.15 * q);
+    EXPECT_NEAR(drained, q, 0.15 * q);
+    const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
+    std::cout << "seepPotentialFoam " << q << " m2/s (Casagrande's parabola " << casagrande << "); SPH inflow "
+              << inflow << ", into the drain " << drained << ", under the crest " << CaseRun::mean(s, 1, 40.0, 60.0)
+              << ", before the drain " << CaseRun::mean(s, 2, 40.0, 60.0) << "\n";
+    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    EXPECT_GT(b[2][1], b[0][1] + 5.0); // at 10 s: the flood has filled the levee's riverside part
+    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
+    EXPECT_TRUE(c.nothingLost());
+}

@@ -62,10 +62,10 @@ void readRectangle(const Dictionary& blocks, const CaseSettings& settings, const
     c.zoneName = dam.zone->name;
     SeepageProblem& p = c.problem;
     p.L = dam.box.upper[0] - dam.box.lower[0];
-    // A level that varies (levelTable) is taken at its first entry: the steady state that a run
-    // such as a drawdown starts from (OpenBoundary::level holds it).
-    p.H1 = inlet->level - c.y0;
-    p.H2 = std::max(0.0, outlet->level - c.y0);
+    // A level that varies (levelTable) is taken at its first entry, the steady state that a run
+    // such as a drawdown starts from, or at time levelsAt (seepPotentialDict)
+    p.H1 = inlet->levelAt(c.levelsAt) - c.y0;
+    p.H2 = std::max(0.0, outlet->levelAt(c.levelsAt) - c.y0);
     if (!(p.L > 0.0)) failIn(dam.name, "box", "soil block '" + dam.name + "' has no width");
     if (!(p.H1 > p.H2))
         failIn(inlet->name, inlet->levelTable.empty() ? "level" : "levelTable",
@@ -112,7 +112,10 @@ void readControls(const std::filesystem::path& caseDir, SeepageCase& c, std::opt
     if (!std::filesystem::exists(controlsFile)) return;
     controls = Dictionary::readFile(controlsFile);
     const Dictionary& d = *controls;
-    d.checkKeywords({"cells", "method", "meshSize", "tolerance", "maxIterations", "exitGradient", "sections"});
+    d.checkKeywords(
+        {"cells", "method", "meshSize", "tolerance", "maxIterations", "exitGradient", "sections", "levelsAt"});
+    c.levelsAt = d.getOrDefault<double>("levelsAt", 0.0);
+    if (!(c.levelsAt >= 0.0)) d.fail("levelsAt", "levelsAt is a time of the run, in s: 0 or later");
     c.method = d.getWordOrDefault("method", {"finiteElement", "trialSurface", "Baiocchi"}, "finiteElement");
     if (c.finiteElement())
     {
@@ -176,7 +179,7 @@ SeepageCase readSeepageCase(const std::filesystem::path& caseDir)
     if (c.finiteElement())
     {
         const double meshSize = c.domain.meshSize;
-        c.domain = readSteadyDomain(blocks, settings, meshSize > 0.0 ? meshSize : 1.0);
+        c.domain = readSteadyDomain(blocks, settings, meshSize > 0.0 ? meshSize : 1.0, c.levelsAt);
         if (!(meshSize > 0.0)) c.domain.meshSize = soilHeight(c.domain) / 40.0;
         return c;
     }

@@ -15,6 +15,9 @@ Description
       maxIterations  20000;          per trial exit point (trialSurface); Newton steps (finiteElement)
       exitGradient   { ground ((0 0) (4 0)); }   finiteElement: lines along the boundary whose exit
                                      gradient and safety against heave are written
+      levelsAt       60;             the time of the run at which a levelTable's level is taken
+                                     (default 0: its first, the state a drawdown starts from; a
+                                     later time: the steady state a flood or a drawdown ends in)
       sections       { underCutoff ((2 -4) (2 -2)); }   finiteElement: lines through the soil
                                      whose discharge is written (seepage.dat section.<name>, m2/s:
                                      q . n over the saturated part, n to the right of the direction
@@ -50,6 +53,7 @@ struct SeepageCase
     // gradient and safety against heave are written (system/seepPotentialDict, exitGradient)
     std::vector<std::pair<std::string, std::vector<Point2>>> exitLines;
     std::vector<std::pair<std::string, std::vector<Point2>>> sectionLines; // discharge through each
+    double levelsAt = 0.0; // the time at which inlets' and outlets' levelTables are read
 };
 
 // Throws InputError naming the file, line and keyword of what cannot be solved.

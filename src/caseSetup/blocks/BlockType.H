@@ -101,6 +101,7 @@ struct SteadyBuild
     std::vector<Region> soil;             // the zones' regions, as domain.zones
     std::vector<OpenBoundary> reservoirs; // the open boundaries behind domain.reservoirs, in order
     std::vector<const Dictionary*> reservoirDicts;
+    double levelsAt = 0.0; // the time at which a levelTable's level is taken (seepPotentialDict levelsAt)
 };
 
 class BlockType

@@ -79,10 +79,12 @@ public:
         return std::make_shared<OpenBoundaryCondition<2>>(*boundary(name, b, dp, support));
     }
 
-    // A reservoir at the level the run starts from (a levelTable's first).
+    // A reservoir at the level the run starts from (a levelTable's first), or at the table's
+    // level at time build.levelsAt.
     void steady(const std::string& name, const Dictionary& b, SteadyBuild& build) const override
     {
-        const OpenBoundary o = *boundary(name, b, build.dp, build.support);
+        OpenBoundary o = *boundary(name, b, build.dp, build.support);
+        o.level = o.levelAt(build.levelsAt);
         build.domain.reservoirs.push_back({name, o.level});
         build.reservoirs.push_back(o);
         build.reservoirDicts.push_back(&b);
