@@ -1,12 +1,7 @@
-// The homogeneous trapezoidal embankment (tutorials/seepage/trapezoidalEmbankment: 4 m high, 2:1
-// slopes, 2 m crest, reservoir 3.5 m, tail water 0.5 m, Darcy K = 1 m/s) at dp = 0.4 m for 80 s,
-// against seepPotentialFoam's finite element solution of the same dictionaries (the reference's
-// own output, postProcessing/seepPotentialFoam/, read here: no number typed in).
-// Measured on 2026-12-15, dp = 0.4 / 0.2 m (means over 40-80 s): surface RMS 0.055 / 0.029 m,
-// head RMS 0.085 / 0.071 m, discharge through the three sections -4.7 to -5.6 % / -3.4 %, inflow
-// -2.9 / -2.9 % of the reference's 0.5481 m2/s (the reference converged: 0.5494, 0.5485, 0.5480,
-// 0.5479 at elements of 0.4, 0.2, 0.1, 0.05 m). At dp = 0.4 the dam still fills slowly after 40 s
-// (inflow above outflow by 3 %); run to 150 s both settle 4.2-4.8 % low.
+// Embankments and levees against seepPotentialFoam's finite element solution of the same
+// dictionaries (the reference's own output, postProcessing/seepPotentialFoam/, read here: no number
+// typed in): the homogeneous trapezoid, the zoned dam, the dam on a foundation with a cut-off, the
+// levee under a flood.
 #include "CaseRun.H"
 
 #include <fstream>
@@ -17,13 +12,59 @@
 using namespace seep;
 using namespace seep::test;
 
+namespace {
+
+// The tutorial copied to `c`, at spacing dp (m) to endTime (s), each application run.
+::testing::AssertionResult runsAt(const CaseRun& c, const std::string& dp, const std::string& endTime)
+{
+    c.append("system/blockParticlesDict", "dp " + dp + ";");
+    c.append("system/controlDict", "endTime " + endTime + ";\nwriteInterval 20;");
+    return c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"});
+}
+
+// seepPotentialFoam's solution conserves water (to the solver's tolerance) and sends all of it
+// into `drain`, none out of a seepage face.
+void expectAllIntoTheDrain(const CaseRun& c, const std::string& drain)
+{
+    const double q = c.steadyValue("discharge");
+    EXPECT_GT(q, 0.0);
+    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
+    EXPECT_NEAR(c.steadyValue("outflow." + drain), q, 1e-6 * q);
+    EXPECT_NEAR(c.steadyValue("seepageFace"), 0.0, 1e-6 * q);
+}
+
+// The run's water balance closed to rounding at its end, no particle lost into a wall.
+void expectBalanceClosed(const CaseRun& c)
+{
+    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
+    ASSERT_FALSE(b.empty());
+    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
+    EXPECT_TRUE(c.nothingLost());
+}
+
+// The total head of seepPotentialFoam's solution (head.vtu) at a point of the soil.
+double referenceHead(const CaseRun& c, const Point2& x)
+{
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    return x[1] + fe.pressureHeadAt(x);
+}
+
+} // namespace
+
+// The homogeneous trapezoidal embankment (tutorials/seepage/trapezoidalEmbankment: 4 m high, 2:1
+// slopes, 2 m crest, reservoir 3.5 m, tail water 0.5 m, Darcy K = 1 m/s) at dp = 0.4 m for 80 s,
+// against seepPotentialFoam's finite element solution of the same dictionaries (the reference's
+// own output, postProcessing/seepPotentialFoam/, read here: no number typed in).
+// Measured on 2026-12-15, dp = 0.4 / 0.2 m (means over 40-80 s): surface RMS 0.055 / 0.029 m,
+// head RMS 0.085 / 0.071 m, discharge through the three sections -4.7 to -5.6 % / -3.4 %, inflow
+// -2.9 / -2.9 % of the reference's 0.5481 m2/s (the reference converged: 0.5494, 0.5485, 0.5480,
+// 0.5479 at elements of 0.4, 0.2, 0.1, 0.05 m). At dp = 0.4 the dam still fills slowly after 40 s
+// (inflow above outflow by 3 %); run to 150 s both settle 4.2-4.8 % low.
 TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
 {
     const double dp = 0.4, H1 = 3.5, H2 = 0.5;
     CaseRun c("tutorials/seepage/trapezoidalEmbankment", "embankment");
-    c.append("system/blockParticlesDict", "dp 0.4;");
-    c.append("system/controlDict", "endTime 80;\nwriteInterval 20;");
-    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    ASSERT_TRUE(runsAt(c, "0.4", "80"));
 
     // The reference: every inflow leaves again (conserved to the solver's tolerance), through
     // the downstream slope above the tail water (its exit point) and into the tail water.
@@ -56,20 +97,8 @@ TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
         return std::vector<double>(5, 0.0);
     };
     EXPECT_NEAR((at(80.0)[2] - at(40.0)[2]) / 40.0, q, 0.075 * q);
-    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
-    EXPECT_TRUE(c.nothingLost());
+    expectBalanceClosed(c);
 }
-
-namespace {
-
-// The total head of seepPotentialFoam's solution (head.vtu) at a point of the soil.
-double referenceHead(const CaseRun& c, const Point2& x)
-{
-    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
-    return x[1] + fe.pressureHeadAt(x);
-}
-
-} // namespace
 
 // tutorials/seepage/zonedDam (5 m high, 2:1 slopes, a core of K = 0.1 m/s between shells of
 // 1 m/s, a toe drain under the downstream toe, reservoir 4.5 m, no tail water) at dp = 0.4 m for
@@ -84,14 +113,9 @@ TEST(Embankment, ZonedDamWithCoreAndToeDrain)
 {
     const double dp = 0.4, H1 = 4.5;
     CaseRun c("tutorials/seepage/zonedDam", "zonedDam");
-    c.append("system/blockParticlesDict", "dp 0.4;");
-    c.append("system/controlDict", "endTime 40;\nwriteInterval 20;");
-    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
-
+    ASSERT_TRUE(runsAt(c, "0.4", "40"));
     const double q = c.steadyValue("discharge");
-    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
-    EXPECT_NEAR(c.steadyValue("outflow.toeDrain"), q, 1e-6 * q);
-    EXPECT_NEAR(c.steadyValue("seepageFace"), 0.0, 1e-6 * q);
+    expectAllIntoTheDrain(c, "toeDrain");
 
     const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
     EXPECT_LT(CaseRun::mean(e, 1, 10.0, 40.0), 0.5 * dp);
@@ -112,9 +136,7 @@ TEST(Embankment, ZonedDamWithCoreAndToeDrain)
     for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 10.0, 40.0), q, 0.075 * q) << "section " << k;
     const auto r = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
     EXPECT_NEAR(CaseRun::mean(r, 3, 10.0, 40.0), q, 0.075 * q); // the toeDrain column
-    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
-    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
-    EXPECT_TRUE(c.nothingLost());
+    expectBalanceClosed(c);
 }
 
 // tutorials/seepage/damOnFoundation (a dam 4 m high of K = 0.01 m/s on a sand foundation 4 m deep
@@ -194,9 +216,7 @@ TEST(Embankment, OnAFoundationWithACutOffWall)
               << c.steadyValue("exitGradient.downstreamGround")
               << "); without the wall: " << without.steadyValue("discharge") << " m2/s, exit gradient "
               << without.steadyValue("exitGradient.downstreamGround") << "\n";
-    const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
-    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
-    EXPECT_TRUE(c.nothingLost());
+    expectBalanceClosed(c);
 }
 
 // tutorials/seepage/leveeFlood (a levee 3.5 m high of K = 1 m/s, riverside slope 3:1, landside
@@ -219,10 +239,9 @@ TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
 {
     const double dp = 0.4, H = 3.0;
     CaseRun c("tutorials/seepage/leveeFlood", "leveeFlood");
-    c.append("system/blockParticlesDict", "dp 0.4;");
-    c.append("system/controlDict", "endTime 60;\nwriteInterval 20;");
-    ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
+    ASSERT_TRUE(runsAt(c, "0.4", "60"));
     const double q = c.steadyValue("discharge");
+    expectAllIntoTheDrain(c, "drain");
     // the river held at its first level (1 m) and at the flood's (3 m), against the table read at 0 and 10 s
     for (const auto& [levelsAt, level] : {std::pair{"", "1"}, std::pair{"levelsAt 10;", "3"}})
     {
@@ -237,9 +256,6 @@ TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
         ASSERT_TRUE(table.runs({"seepPotentialFoam"}));
         EXPECT_NEAR(table.steadyValue("discharge"), held.steadyValue("discharge"), 1e-12) << "level " << level;
     }
-    EXPECT_NEAR(c.steadyValue("imbalance"), 0.0, 1e-9 * q);
-    EXPECT_NEAR(c.steadyValue("outflow.drain"), q, 1e-6 * q);
-    EXPECT_NEAR(c.steadyValue("seepageFace"), 0.0, 1e-6 * q);
     const double d = 15.5 - (9.0 - 0.3 * 9.0), casagrande = std::sqrt(d * d + H * H) - d;
     EXPECT_LT(q, H * H / (2.0 * (15.5 - 9.0)));
     EXPECT_GT(q, casagrande);
@@ -258,6 +274,5 @@ TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
               << ", before the drain " << CaseRun::mean(s, 2, 40.0, 60.0) << "\n";
     const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
     EXPECT_GT(b[2][1], b[0][1] + 5.0); // at 10 s: the flood has filled the levee's riverside part
-    EXPECT_LT(std::abs(b.back()[4]), 1e-9);
-    EXPECT_TRUE(c.nothingLost());
+    expectBalanceClosed(c);
 }
