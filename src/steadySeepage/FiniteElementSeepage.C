@@ -499,9 +499,9 @@ FiniteElementSolution Solver::run()
                     }
                 }
                 // a full or half step is taken at once, and so is a shorter one unless the last two
-                // were short too: then the shifts are tried, and the step lowering the residual most
-                // taken (Newton's direction at a stall barely descends: steps of 1/16 each lowering
-                // the residual by 1e-4 of it, for hundreds of iterations, on a zoned dam)
+                // accepted Newton steps were short too (Picard steps between them not counted): then the shifts are
+                // tried, and the step lowering the residual most taken (Newton's direction at a stall barely descends:
+                // steps of 1/16 each lowering the residual by 1e-4 of it, for hundreds of iterations, on a zoned dam)
                 if (bestAlpha > 0 && (alpha >= 0.5 || shortSteps < 2)) break;
             }
             newton = bestAlpha > 0;

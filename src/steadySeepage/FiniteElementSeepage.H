@@ -25,8 +25,9 @@ Description
     after every step: an active node (h = y) is released when its nodal reaction is an inflow, a
     released one is held when its pressure head is positive (with hysteresis: seepageTolerance).
     Elsewhere no flow. All flows are per unit width [m^2/s], positive as named.
-    Where Newton's steps stay short (three in a row below 1/2) the shifts are tried as well and
-    the step lowering the residual most is taken: Newton's direction at such a stall barely
+    Where Newton's steps stay short (after two accepted steps in a row below 1/2, Picard steps in
+    between not counted) the shifts are tried as well and the step lowering the residual most is
+    taken: Newton's direction at such a stall barely
     descends (a zoned dam with a core ten times less pervious than its shells took steps of 1/16
     for 500 iterations on elements of 0.05 m; now 83).
     Known limit: a core far less pervious than the shell downstream of it (K ratio 100 and more)

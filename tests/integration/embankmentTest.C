@@ -107,8 +107,10 @@ TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
 // level at every probe. The run: it stays at the reference (surface and pore pressure head within
 // dp/2 RMS, as for the homogeneous dam), the core holds the head (each probe's head, in the
 // upstream shell, the core and the downstream shell, within dp/2 of the reference's), the
-// discharge through a section in each zone and into the drain within 7.5 % (measured on
-// 2026-12-15, means over 10-40 s: see docs/accuracy.md; -1 % at dp = 0.2), the balance closed.
+// discharge through a section in each zone and into the drain within 10 % (measured on
+// 2026-12-15, means over 10-40 s: -4.5 to -7.1 %, converging, -0.5 to -1.4 % at dp = 0.2,
+// docs/accuracy.md; 10 % is the largest with a third again for the sections' noise, as for the
+// homogeneous dam), the balance closed.
 TEST(Embankment, ZonedDamWithCoreAndToeDrain)
 {
     const double dp = 0.4, H1 = 4.5;
@@ -133,9 +135,9 @@ TEST(Embankment, ZonedDamWithCoreAndToeDrain)
     EXPECT_GT(referenceHead(c, probes[0]) - referenceHead(c, probes[2]), 0.5 * H1); // the core holds the head
 
     const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
-    for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 10.0, 40.0), q, 0.075 * q) << "section " << k;
+    for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 10.0, 40.0), q, 0.1 * q) << "section " << k;
     const auto r = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
-    EXPECT_NEAR(CaseRun::mean(r, 3, 10.0, 40.0), q, 0.075 * q); // the toeDrain column
+    EXPECT_NEAR(CaseRun::mean(r, 3, 10.0, 40.0), q, 0.1 * q); // the toeDrain column
     expectBalanceClosed(c);
 }
 
@@ -149,8 +151,8 @@ TEST(Embankment, ZonedDamWithCoreAndToeDrain)
 // 2026-12-15, means over 2-6 s; the tutorial's 20 s: docs/accuracy.md): surface within dp/2 RMS
 // (measured 0.034 m); the discharge under the crest, foundation and dam together, within 5 % as
 // the Darcy dam's (measured +0.2 %); up through the ground beyond the toe within 10 % (measured
-// +6.5 %: the sections swing by +-8 % over some 10 s); the pore pressure head within 2 % of the
-// deepest water's depth, 7.5 m (issue 15's pressure bias: measured 0.113 m RMS); the exit gradient
+// +6.3 %: the sections swing by +-8 % over some 10 s); the pore pressure head within 2 % of the
+// deepest water's depth, 7.5 m (issue 15's pressure bias: measured 0.107 m RMS); the exit gradient
 // 1 m beyond the toe from the head along a vertical there (the `sets` line), over its top 0.6 m,
 // within a third of the reference's same difference (measured 0.094 against 0.083: the SPH heads'
 // bias grows with depth); under the wall's foot the discharge is printed, not asserted (2-10 %

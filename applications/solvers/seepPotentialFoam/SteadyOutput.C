@@ -161,8 +161,23 @@ void writeFiniteElementSolution(const std::filesystem::path& dir, const SeepageC
     summary << "seepageFace      " << s.flows.seepageFaceOutflow << "\n"
             << "imbalance        " << s.flows.imbalance << "   # inflows - outflows\n";
     for (const auto& [name, line] : c.sectionLines)
+    {
+        // a line of which no point lies in the soil passes nothing: most likely drawn in the wrong place
+        bool inSoil = false;
+        for (std::size_t k = 0; k + 1 < line.size() && !inSoil; ++k)
+            for (int j = 0; j <= 100 && !inSoil; ++j)
+            {
+                const double t = j / 100.0;
+                const Point2 p{line[k][0] + t * (line[k + 1][0] - line[k][0]),
+                               line[k][1] + t * (line[k + 1][1] - line[k][1])};
+                inSoil = std::isfinite(s.headAt(p));
+            }
+        if (!inSoil)
+            std::cerr << "Warning: sections line '" << name
+                      << "' of system/seepPotentialDict crosses no soil: its discharge is written as 0\n";
         summary << "section." << name << ' ' << s.discharge(line)
                 << "   # through the line of system/seepPotentialDict\n";
+    }
     Point2 exit{};
     if (exitPointOf(s, exit))
         summary << "exitPoint        " << exit[0] << ' ' << exit[1]
