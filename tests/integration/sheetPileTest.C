@@ -175,13 +175,16 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
 // from its floor (a drain). seepPotentialFoam: what enters from the river is pumped from the floor
 // (imbalance to the solver's tolerance), the exit gradient on the floor beside the pile and the
 // safety against heave, the layer's critical gradient 1.155 over it. SPH: no particle crosses the
-// pile, water is pumped, the water balance is closed, and the head falls across the pile by at
-// least 90 % of the reference's fall there (measured 110 %). The pumping rate is printed beside
+// pile, water is pumped, the water balance is closed, the head falls across the pile by at
+// least 90 % of the reference's fall there (measured 110 %), and the exit gradient beside the
+// pile, from the head along its face, is the reference's within a third (below). The pumping rate is printed beside
 // the reference's, not asserted (10-18 % short, docs/accuracy.md, as for the pile in a layer).
 TEST(SheetPile, CofferdamTutorial)
 {
     CaseRun c("tutorials/seepage/sheetPileCofferdam", "sheetPileCofferdam");
     c.append("system/controlDict", "endTime 8;\nwriteInterval 8;");
+    c.replace("system/controlDict", "        writeInterval   5;\n        sets",
+              "        writeInterval   8;\n        sets");
     ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
     const double q = c.steadyValue("discharge");
     EXPECT_GT(q, 0.0);
@@ -203,7 +206,20 @@ TEST(SheetPile, CofferdamTutorial)
 
     const auto [fall, feFall] = headFallAcross(c, 0.1, -3.0, 4.0, 8.0);
     EXPECT_GT(fall, 0.9 * feFall);
+    // the exit gradient beside the pile as the particles resolve it: the head along the pile's
+    // face (the `pileFace` set at y = -2.1, -2.3, ...) from 0.3 to 0.9 m below the floor against
+    // the reference's same difference, within a third (measured -15 %). Nearer the floor the SPH
+    // pressure does not fall to the drain's zero: 0.1 m below it the pressure head reads 0.22 m
+    // against 0.13 m, a boundary layer of the free-draining boundary a kernel deep (printed).
+    const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
+    const auto feHead = [&](double y) { return y + fe.pressureHeadAt({0.1, y}); };
+    const auto face = CaseRun::readTable(c.dir() / "postProcessing/lines/8/pileFace_p_h.xy");
+    ASSERT_GE(face.size(), 5u);
+    const double sphExit = (face[4][2] - face[1][2]) / 0.6, feExit = (feHead(-2.9) - feHead(-2.3)) / 0.6;
+    EXPECT_NEAR(sphExit, feExit, feExit / 3);
     std::cout << "pumping rate " << pumped << " m2/s (seepPotentialFoam " << q << "), head fall across the pile "
               << fall << " m (" << feFall << "), exit gradient " << exit << ", safety against heave "
-              << c.steadyValue("heaveSafety.floor") << "\n";
+              << c.steadyValue("heaveSafety.floor") << "; exit gradient 0.3-0.9 m below the floor beside the pile: SPH "
+              << sphExit << ", seepPotentialFoam " << feExit << "; pressure head 0.1 m below the floor: SPH "
+              << face[0][2] + 2.1 << " m, seepPotentialFoam " << feHead(-2.1) + 2.1 << " m\n";
 }
