@@ -177,8 +177,9 @@ TEST(SheetPile, FlowUnderItsTipInALayer)
 // safety against heave, the layer's critical gradient 1.155 over it. SPH: no particle crosses the
 // pile, water is pumped, the water balance is closed, the head falls across the pile by at
 // least 90 % of the reference's fall there (measured 110 %), and the exit gradient beside the
-// pile, from the head along its face, is the reference's within a third (below). The pumping rate is printed beside
-// the reference's, not asserted (10-18 % short, docs/accuracy.md, as for the pile in a layer).
+// pile, from the head along its face, is the reference's within a third (below). The pumping
+// rate is printed beside the reference's, not asserted (10-21 % short, docs/accuracy.md, as for
+// the pile in a layer).
 TEST(SheetPile, CofferdamTutorial)
 {
     CaseRun c("tutorials/seepage/sheetPileCofferdam", "sheetPileCofferdam");
