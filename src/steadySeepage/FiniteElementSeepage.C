@@ -469,7 +469,7 @@ FiniteElementSolution Solver::run()
             assemble(h_, r_, true, true);
             r0 = freeNorm(r_, false);
             double bestNorm = r0, bestAlpha = 0;
-            std::vector<double> bestTrial;
+            std::vector<double> bestTrial, bestResidual;
             std::vector<double> values;
             for (double mu : {0.0, 1e-3, 1e-2, 1e-1, 1.0})
             {
@@ -494,23 +494,25 @@ FiniteElementSolution Solver::run()
                             bestNorm = rn;
                             bestAlpha = alpha;
                             bestTrial = trial;
+                            bestResidual = rTrial;
                         }
                         break;
                     }
                 }
                 // a full or half step is taken at once, and so is a shorter one unless the last two
-                // accepted Newton steps were short too (Picard steps between them not counted): then the shifts are
-                // tried, and the step lowering the residual most taken (Newton's direction at a stall barely descends:
-                // steps of 1/16 each lowering the residual by 1e-4 of it, for hundreds of iterations, on a zoned dam)
+                // accepted Newton steps were short too (Picard steps between them not counted): then
+                // the shifts are tried, and the step lowering the residual most taken (Newton's
+                // direction at a stall barely descends: steps of 1/16 each lowering the residual by
+                // 1e-4 of it, for hundreds of iterations, on a zoned dam)
                 if (bestAlpha > 0 && (alpha >= 0.5 || shortSteps < 2)) break;
             }
             newton = bestAlpha > 0;
             if (newton)
             {
                 h_.swap(bestTrial);
+                rTrial.swap(bestResidual); // the residual at the step taken, for the active set below
                 alpha = bestAlpha;
                 shortSteps = alpha >= 0.5 ? 0 : shortSteps + 1;
-                assemble(h_, rTrial, false, false);
             }
         }
         if (!newton)

@@ -191,7 +191,8 @@ TEST(BadInput, BadGeometryStopsWithItsLineAndTouchesNothing)
 }
 
 // seepPotentialDict's lines (exitGradient, sections) broken one way at a time on the dam with a
-// cut-off: one point, a dictionary in place of a line, not a dictionary, asked of a grid method.
+// cut-off: one point, a dictionary in place of a line, not a dictionary, asked of a grid method;
+// and a negative levelsAt.
 // seepPotentialFoam stops with exit code 1, the error naming system/seepPotentialDict, the line
 // of the entry and what it must be, and writes nothing.
 TEST(BadInput, SeepPotentialDictLinesNameTheirEntry)
@@ -203,6 +204,8 @@ TEST(BadInput, SeepPotentialDictLinesNameTheirEntry)
         std::string from, to, expected;
     };
     std::vector<Break> breaks{
+        {"meshSize        0.1;            // m, element edge length", "meshSize        0.1;\nlevelsAt        -1;",
+         "levelsAt is a time of the run, in s: 0 or later"},
         {sections, "    foundation       ((9 -4));",
          "each line of sections is its points across the flow, two or more"},
         {sections, "    foundation       { a 1; }", "foundation ((x0 y0) (x1 y1));"},
