@@ -120,7 +120,7 @@ SchemeSettings readSchemes(const Dictionary& d)
 
 std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalConstants& c, double g)
 {
-    d.checkKeywords({"zones"});
+    d.checkKeywords({"zones", "waterInSoil"});
     std::vector<SoilZone> zones;
     if (!d.found("zones")) return zones;
     const Dictionary& all = d.subDict("zones");
@@ -199,6 +199,11 @@ std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalCo
     return zones;
 }
 
+bool readPoreWater(const Dictionary& d)
+{
+    return d.getWordOrDefault("waterInSoil", {"superficial", "pore"}, "superficial") == "pore";
+}
+
 CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
 {
     CaseSettings s;
@@ -210,7 +215,11 @@ CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
     s.schemes.dictionary = dictionary;
     const auto porous = caseDir / "constant/porousProperties";
     if (std::filesystem::exists(porous))
-        s.zones = readPorousProperties(Dictionary::readFile(porous), s.constants, s.g.norm());
+    {
+        const Dictionary d = Dictionary::readFile(porous);
+        s.zones = readPorousProperties(d, s.constants, s.g.norm());
+        s.poreWater = readPoreWater(d);
+    }
     // The centred Verlet update v(n+1) = v(n-1) + 2 dt a(n) of a damping term a = -lambda v has
     // a spurious root of modulus lambda dt + sqrt(1 + (lambda dt)^2) > 1: it grows every step
     // (docs/accuracy.md, the Verlet scheme, has the Darcy dam that diverged so).

@@ -38,6 +38,10 @@ struct CaseSettings
     Eigen::Vector3d g = Eigen::Vector3d(0.0, -9.81, 0.0);
     SchemeSettings schemes;
     std::vector<SoilZone> zones; // in file order; empty when there is no porousProperties
+    // constant/porousProperties `waterInSoil`: pore (water fills the soil's pores and moves at
+    // the pore velocity) or superficial (the paper's: water keeps the spacing of free water and
+    // moves at the Darcy velocity); docs/model.md section 1
+    bool poreWater = false;
     const SoilZone* zone(const std::string& name) const;
 };
 
@@ -49,5 +53,7 @@ PhysicalConstants readTransportProperties(const Dictionary& d);
 Eigen::Vector3d readGravity(const Dictionary& d);
 SchemeSettings readSchemes(const Dictionary& d);
 std::vector<SoilZone> readPorousProperties(const Dictionary& d, const PhysicalConstants& c, double g);
+// porousProperties' `waterInSoil` (superficial by default): whether water fills the pores.
+bool readPoreWater(const Dictionary& d);
 
 } // namespace seep

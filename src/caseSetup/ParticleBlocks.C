@@ -2,6 +2,7 @@
 
 #include "BlockOverlaps.H"
 #include "BlockType.H"
+#include "SoilCoupling.H"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,67 @@
 namespace seep {
 
 namespace {
+
+// Pore water (constant/porousProperties `waterInSoil pore`; soil/SoilCoupling.H): the water the
+// blocks put on the lattice holds the pore space there, its mass the water fraction
+// phi_w of its place times that of free water, and its velocity the pore velocity, the blocks'
+// (Darcy) velocity over phi_w. phi_w is the solver's, from the same soil and walls and kernel.
+void fillPores(ParticleTable& t, const CaseSettings& settings, double dp)
+{
+    System<2> sys;
+    sys.constants = settings.constants;
+    sys.dp = dp;
+    sys.h = settings.schemes.hOverDp * dp;
+    std::vector<std::size_t> water;
+    for (std::size_t i = 0; i < t.size(); ++i)
+    {
+        const Vec<2> x(t.positions[i][0], t.positions[i][1]);
+        const Kind k = Kind(t.type[i]);
+        if (k == Kind::soil)
+        {
+            const SoilZone& z = settings.zones.at(std::size_t(t.zone[i]));
+            sys.soil.x.push_back(x);
+            sys.soil.volume.push_back(t.mass[i] / z.partialDensity);
+            sys.soil.porosity.push_back(z.porosity);
+        }
+        else if (k == Kind::wall)
+        {
+            sys.wall.x.push_back(x);
+            sys.wall.mass.push_back(t.mass[i]);
+        }
+        else
+            water.push_back(i);
+    }
+    if (sys.soil.x.empty()) return;
+    sys.soil.dragLinear.assign(sys.soil.x.size(), 0.0);
+    sys.soil.dragQuadratic.assign(sys.soil.x.size(), 0.0);
+    const auto [lo, hi] = boundingBox(sys.soil.x);
+    sys.domainMin = lo;
+    sys.domainMax = hi;
+    const auto fill = [&](const auto& kernel) {
+        sys.setUpCellLists(kernel.support());
+        for (std::size_t i : water)
+        {
+            const Vec<2> x(t.positions[i][0], t.positions[i][1]);
+            const double phi = detail::sampleSoil<false>(sys, kernel, x).waterFraction();
+            t.mass[i] *= phi;
+            for (double& u : t.U[i]) u /= phi;
+        }
+    };
+    const double h = sys.h;
+    switch (settings.schemes.kernel)
+    {
+    case KernelType::wendlandC6:
+        fill(WendlandC6<2>(h));
+        break;
+    case KernelType::wendlandC2:
+        fill(WendlandC2<2>(h));
+        break;
+    case KernelType::cubicSpline:
+        fill(CubicSpline<2>(h));
+        break;
+    }
+}
 
 double readSpacing(const Dictionary& d)
 {
@@ -147,6 +209,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
     if (!rows.empty()) rows.back().end = t.size();
     readParticleBlocks(d, settings); // the domain and the keywords, once every block has been read
     checkBlockOverlaps(t, rows, build.dp);
+    if (settings.poreWater) fillPores(t, settings, build.dp);
     warnAboutCrest(build.open, build.soilBounds, build.solidWalls, build.openDicts);
     return t;
 }

@@ -1,5 +1,7 @@
 #include "SystemBuilder.H"
 
+#include "SoilCoupling.H"
+
 #include <algorithm>
 
 namespace seep {
@@ -131,7 +133,16 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
         s.dragQuadratic.push_back(z.drag.quadratic);
         s.zone.push_back(int(&z - settings.zones.data()));
     }
-    f.use({lagged, sys.hasSoil(), bedded}); // keeps what v0, rho0 and diffusion0 were given above
+    // pore water (SoilCoupling.H): rho is the water's partial density; a particle's smoothing
+    // length grows with its pore space, at most to that of the least porous zone's
+    const bool pore = settings.poreWater && sys.hasSoil();
+    f.use({lagged, sys.hasSoil(), bedded, pore}); // keeps what v0, rho0 and diffusion0 were given above
+    if (pore)
+    {
+        double porosity = 1.0;
+        for (const SoilZone* z : zoneOf) porosity = std::min(porosity, z->porosity);
+        sys.hMaxOverH = poreSmoothingRatio(porosity);
+    }
 
     // the sheet piles' lines (walls/ThinWalls.H): not particles of the time directories
     std::vector<std::array<Vec<2>, 2>> lines;

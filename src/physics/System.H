@@ -38,7 +38,10 @@ struct System
     PhysicalConstants constants;
     Vec<D> g = Vec<D>::Zero();
     double dp = 0.1;
-    double h = 0.15;
+    double h = 0.15; // the smoothing length of water at the lattice spacing dp
+    // the largest smoothing length a particle takes, over h: 1 but for pore water, which spreads
+    // through the soil's pores (soil/SoilCoupling.H)
+    double hMaxOverH = 1.0;
     long nextId = 0;
 
     // Box that water may not leave. Given in blockParticlesDict (`domain`), it is where the
@@ -53,13 +56,17 @@ struct System
     std::vector<char> removeFlags; // exchangeAfterStep' work array, kept to allocate once
 
     bool hasSoil() const { return soil.size() > 0; }
+    // Whether water fills the soil's pores (constant/porousProperties `waterInSoil pore`).
+    bool poreWater() const { return fluid.use().pore; }
     double gravity() const { return g.norm(); }
 
     // Neighbour grids: the water's over the domain box; walls and soil are fixed, so theirs
     // cover only their own box (a support wider; points beyond fall to its border cells and
-    // find nothing within reach) and are built once.
+    // find nothing within reach) and are built once. `support` is the kernel's at h; the cells
+    // take the largest a particle's can be.
     void setUpCellLists(double support)
     {
+        support *= hMaxOverH;
         fluidCells.setGrid(domainMin, domainMax, support);
         const auto fixedGrid = [&](auto& cells, const std::vector<Vec<D>>& x) {
             if (x.empty())

@@ -37,7 +37,7 @@ double fluidShepard(const System<D>& sys, const RateEvaluator<D>& k, const Vec<D
     sys.fluidCells.forEachCandidate(x, [&](int j) {
         const double r2 = (x - f.x[j]).squaredNorm();
         if (r2 >= support2 || (near && sys.thinWalls.blocks(x, f.x[j]))) return;
-        s += f.mass[j] / f.rho[j] * k.W(std::sqrt(r2));
+        s += f.mixtureVolume(std::size_t(j)) * k.W(std::sqrt(r2));
     });
     return s;
 }
@@ -55,7 +55,7 @@ PointSample<D> samplePoint(const System<D>& sys, const RateEvaluator<D>& k, cons
     sys.fluidCells.forEachCandidate(x, [&](int j) {
         const double r2 = (x - f.x[j]).squaredNorm();
         if (r2 >= support2 || (near && t.blocks(x, f.x[j]))) return;
-        const double VW = f.mass[j] / f.rho[j] * k.W(std::sqrt(r2));
+        const double VW = f.mixtureVolume(std::size_t(j)) * k.W(std::sqrt(r2));
         out.fluidShepard += VW;
         sumP += f.p[j] * VW;
         sumU += f.v[j] * VW;

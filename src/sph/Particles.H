@@ -32,12 +32,14 @@ using Deviator = Eigen::Matrix<double, D*(D + 1) / 2 - 1, 1>;
 // The optional arrays of the water, each kept only where the case uses it (a term a case does
 // not use costs nothing, memory included): `lagged` for the Verlet scheme (VerletIntegrator.H),
 // `soil` for a case with soil (SoilCoupling.H), `anisotropic` for soil of which a zone is bedded
-// (its permeability a tensor; with `soil`).
+// (its permeability a tensor; with `soil`), `pore` for water that fills the soil's pores
+// (constant/porousProperties `waterInSoil pore`, soil/SoilCoupling.H; with `soil`).
 struct FluidArrayUse
 {
     bool lagged = false;
     bool soil = false;
     bool anisotropic = false;
+    bool pore = false;
 };
 
 template<int D>
@@ -67,9 +69,21 @@ struct FluidParticles
     std::vector<double> soilShepard, porosity, dragLinear, dragQuadratic;
     // use().anisotropic only: the traceless part of mu k^-1 (zero in isotropic soil)
     std::vector<Deviator<D>> dragDeviator;
+    // use().pore only: the water's volume fraction of the mixture (1 in free water, the porosity
+    // in soil) and each particle's smoothing length (soil/SoilCoupling.H)
+    std::vector<double> waterFraction, h;
 
     std::size_t size() const { return x.size(); }
     const FluidArrayUse& use() const { return use_; }
+
+    // The water fraction (1 unless use().pore).
+    double fraction(std::size_t i) const { return use_.pore ? waterFraction[i] : 1.0; }
+    // The volume of mixture a particle stands for, m / (phi_w rho): its water's volume over the
+    // water fraction (the SPH volume of sums and interpolations).
+    double mixtureVolume(std::size_t i) const
+    {
+        return use_.pore ? mass[i] / (rho[i] * waterFraction[i]) : mass[i] / rho[i];
+    }
 
     // Sizes every array in use to size() (new entries: zero rates, porosity 1; capacity that of
     // x) and frees the optional arrays that `u` leaves out. SystemBuilder fills x, v, rho, p,
@@ -188,6 +202,8 @@ private:
         fn(dragLinear, 0.0, use_.soil);
         fn(dragQuadratic, 0.0, use_.soil);
         fn(dragDeviator, Deviator<D>::Zero().eval(), use_.anisotropic);
+        fn(waterFraction, 1.0, use_.pore);
+        fn(h, 0.0, use_.pore);
     }
 };
 
@@ -199,6 +215,9 @@ struct WallParticles
     std::vector<Vec<D>> v;       // the wall's own velocity (walls are fixed: zero)
     std::vector<Vec<D>> vNoSlip; // velocity seen by the viscous term: 2 v_wall - fluid average
     std::vector<long> id;
+    // pore water only (FluidArrayUse::pore): the water fraction and smoothing length of the water
+    // each dummy stands in for, from the water it sees (walls/WallPressure.H); empty otherwise
+    std::vector<double> waterFraction, h;
     std::size_t size() const { return x.size(); }
 };
 

@@ -59,3 +59,48 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
     EXPECT_NEAR(zero, 0.0, 0.5 * dp);
     EXPECT_TRUE(c.nothingLost());
 }
+
+// The same column saturated, without the pond, draining (waterInSoil pore: water fills the pores,
+// docs/model.md section 1). With the pressure zero at the falling surface and at the base, the
+// gradient is 1 throughout the saturated water: q = K, and the pores empty from the top, so the
+// surface falls at the pore velocity K / phi = 0.1 m/s (the paper's model, its water holding
+// 1/phi times the pores' volume, at K: twice as slow), from L at t = 0 to the base at
+// phi L / K = 10 s, while the drain takes K w.
+TEST(Drain, ASaturatedColumnEmptiesAtThePoreVelocity)
+{
+    const double K = 0.05, L = 1.0, phi = 0.5, width = 0.5, dp = 0.05;
+    CaseRun c("tests/integration/cases/drainedColumn", "drainingColumn");
+    c.replace("system/blockParticlesDict", "    pond    { type fluid; box (0 $L) (0.5 $level); }\n", "");
+    c.replace("system/blockParticlesDict", "    feed    { type inlet; plane 0; base $L; level $level; layers 4; }\n",
+              "");
+    c.replace("system/blockParticlesDict", "(0.5 $L); level $level; }", "(0.5 $L); }");
+    c.replace("system/blockParticlesDict", "level           1.5;", "");
+    c.append("constant/porousProperties", "waterInSoil pore;");
+    ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
+
+    // The surface, half a spacing above the highest water, within dp/2 of L - (K/phi) t at each
+    // second to 9 s. Measured on 2026-12-23: 0.012-0.015 m below (the highest row's own half
+    // spacing, and the soil's smoothed face holding a little more than phi at the top).
+    // The water's rest volume, phi w times the surface's height, falls at K w between 2 and 8 s
+    // within 2 % (one particle of the 240 that leave). Measured: 0.3 %.
+    const auto water = [&](int t, double& top) {
+        const auto x = readVectorField(c.dir() / std::to_string(t) / "positions");
+        const auto type = readLabelField(c.dir() / std::to_string(t) / "type");
+        const auto mass = readScalarField(c.dir() / std::to_string(t) / "mass");
+        double volume = 0.0;
+        top = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (type[i] == 0) volume += mass[i] / 1000.0, top = std::max(top, x[i][1]);
+        return volume;
+    };
+    for (int t = 1; t <= 9; ++t)
+    {
+        double top = 0.0;
+        water(t, top);
+        EXPECT_NEAR(top + 0.5 * dp, L - K / phi * t, 0.5 * dp) << "t = " << t << " s";
+    }
+    double top = 0.0;
+    const double rate = (water(2, top) - water(8, top)) / 6.0;
+    EXPECT_NEAR(rate, K * width, 0.02 * K * width);
+    EXPECT_TRUE(c.nothingLost());
+}

@@ -19,9 +19,10 @@ const std::filesystem::path damCase = std::filesystem::path(SEEPSPH_SOURCE_DIR) 
 
 const auto errorOf = test::inputErrorOf;
 
-ParticleTable generate(const std::string& blocks, double dp = 0.5)
+ParticleTable generate(const std::string& blocks, double dp = 0.5, bool poreWater = false)
 {
-    const CaseSettings settings = readCaseSettings(damCase);
+    CaseSettings settings = readCaseSettings(damCase);
+    settings.poreWater = poreWater;
     const std::string text = "dp " + std::to_string(dp) + ";\nblocks\n(\n" + blocks + ");\n";
     return generateParticles(Dictionary::parse(text, "system/blockParticlesDict"), settings, damCase);
 }
@@ -219,4 +220,43 @@ TEST(BlockChecks, OverlappingBuffersAreRefused)
     // apart: accepted
     EXPECT_NO_THROW(generate(dam + "    up { type inlet; plane -7; level 8; layers 4; }\n"
                                    "    down { type outlet; plane 8; level 2; layers 4; }\n"));
+}
+
+// Pore water (waterInSoil pore, docs/model.md section 1): the walls must cover the kernel of water
+// spread through the pores (the dam's porosity 0.5: h = 1.5 dp / sqrt(0.5), 5 layers), and the
+// water on the soil's lattice holds its place's pore space: mass phi rho0 dp^2 inside the soil, the
+// block's velocity over phi; rho0 dp^2 and the block's velocity in free water.
+TEST(BlockChecks, PoreWaterNeedsWiderWallsAndHoldsThePoreSpace)
+{
+    EXPECT_EQ(errorOf([&] { generate(base, 0.5, true); }),
+              "system/blockParticlesDict:4: keyword 'layers': a wall needs at least 5 layers to fill the kernel "
+              "support (2h) of the water beside it (with waterInSoil pore, water spreads through the pores of the "
+              "least porous zone, porosity 0.5, to h = 2.12132 dp)");
+    const ParticleTable t = generate("    dam  { type soil; box (0 0) (5 10); zone dam; }\n"
+                                     "    wet  { type fluid; box (-4 0) (5 8); U (0.1 0); }\n"
+                                     "    base { type wall; box (-8 0) (8 12); sides (bottom); layers 5; }\n",
+                                     0.5, true);
+    const double m0 = 1000.0 * 0.5 * 0.5;
+    const auto eos = readCaseSettings(damCase).constants.eos;
+    int inside = 0, outside = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+    {
+        if (t.type[i] != long(Kind::fluid)) continue;
+        const double x = t.positions[i][0], y = t.positions[i][1];
+        if (x > 1.6 && x < 3.4 && y > 1.6) // beyond the soil kernel's reach of the faces: phi_w = 0.5
+        {
+            EXPECT_NEAR(t.mass[i], 0.5 * m0, 1e-3 * m0) << x << " " << y;
+            EXPECT_NEAR(t.U[i][0], 0.2, 1e-3) << x << " " << y;
+            ++inside;
+        }
+        if (x < -1.6)
+        {
+            EXPECT_EQ(t.mass[i], m0);
+            EXPECT_EQ(t.U[i][0], 0.1);
+            ++outside;
+        }
+        EXPECT_EQ(t.rho[i], eos.density(t.p[i])) << "the water's own density, as without pore water";
+    }
+    EXPECT_GT(inside, 10);
+    EXPECT_GT(outside, 10);
 }

@@ -235,3 +235,18 @@ TEST(CaseSettings, GravityInUnits)
     EXPECT_EQ(errorOf([&] { g("value (0 -9.81);\n"); }),
               "constant/g:1: keyword 'value': expected a vector of 3 numbers (x y z), found '(0 -9.81)'");
 }
+
+// constant/porousProperties' waterInSoil: the paper's model by default, pore water on request, and
+// a misspelt word named with its file, line and keyword.
+TEST(CaseSettings, WaterInSoil)
+{
+    const auto pore = [](const std::string& text) {
+        return readPoreWater(Dictionary::parse(text, "constant/porousProperties"));
+    };
+    EXPECT_FALSE(pore("zones {}\n"));
+    EXPECT_FALSE(pore("waterInSoil superficial;\n"));
+    EXPECT_TRUE(pore("waterInSoil pore;\n"));
+    const std::string e = errorOf([&] { pore("\nwaterInSoil pores;\n"); });
+    EXPECT_NE(e.find("constant/porousProperties:2: keyword 'waterInSoil'"), std::string::npos) << e;
+    EXPECT_NE(e.find("pore"), std::string::npos) << e;
+}

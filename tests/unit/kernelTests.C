@@ -85,6 +85,32 @@ TEST(Kernel, CompactSupport)
     checkSupport(WendlandC6<3>(0.3));
 }
 
+namespace {
+
+// W(r, 1/hp) and F(r, 1/hp) are the kernel at hp: those of the kernel built with h = hp.
+template<class K>
+void checkAtOtherLength(double h, double hp)
+{
+    const K k(h), kp(hp);
+    for (double q : {0.0, 0.3, 0.9, 1.0, 1.4, 1.99, 2.0, 2.3})
+    {
+        const double r = q * hp;
+        EXPECT_NEAR(k.W(r, 1.0 / hp), kp.W(r), 1e-12 * kp.W(0.0)) << K::name << " q = " << q;
+        EXPECT_NEAR(k.F(r, 1.0 / hp), kp.F(r), 1e-12 * std::abs(kp.F(0.5 * hp))) << K::name << " q = " << q;
+    }
+}
+
+} // namespace
+
+TEST(Kernel, AtAnotherSmoothingLengthItIsThatLengthsKernel)
+{
+    checkAtOtherLength<WendlandC6<2>>(0.15, 0.212);
+    checkAtOtherLength<WendlandC6<2>>(0.15, 0.15);
+    checkAtOtherLength<WendlandC2<2>>(0.15, 0.2);
+    checkAtOtherLength<CubicSpline<2>>(0.15, 0.2);
+    checkAtOtherLength<WendlandC6<3>>(0.15, 0.2);
+}
+
 TEST(Kernel, WendlandC6MatchesPaperEquation10)
 {
     // eq. (10) with alpha_2 = 39/(14 pi h^2): W(q = 1) = alpha (1/2)^8 (1 + 4 + 25/4 + 4)

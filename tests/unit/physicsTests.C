@@ -86,7 +86,7 @@ TEST(DragLaw, BalancedSpeedSolvesTheQuadratic)
 namespace {
 
 // A fluid particle at `xf` near a square lattice of soil particles filling x < 0.
-System<2> soilHalfPlane(double xf, double porosity)
+System<2> soilHalfPlane(double xf, double porosity, bool pore = false)
 {
     System<2> sys;
     sys.dp = 0.1;
@@ -104,7 +104,8 @@ System<2> soilHalfPlane(double xf, double porosity)
             sys.soil.zone.push_back(0);
             sys.soil.id.push_back(1 + i * 100 + j);
         }
-    sys.fluid.use({false, true});
+    sys.fluid.use({false, true, false, pore});
+    if (pore) sys.hMaxOverH = poreSmoothingRatio(porosity);
     sys.domainMin = Vec<2>(-3, -2);
     sys.domainMax = Vec<2>(3, 2);
     sys.setUpCellLists(0.3);
@@ -112,6 +113,40 @@ System<2> soilHalfPlane(double xf, double porosity)
 }
 
 } // namespace
+
+// Pore water (waterInSoil pore): the water fraction 1 - S (1 - phi) goes from the porosity inside
+// the soil to 1 in free water; a particle of free water's mass (10 kg here, rho0 dp^2) takes the
+// smoothing length of its pore space, h phi^-1/2, where the soil holds it; the drag acts on the
+// pore velocity v with the Darcy velocity phi v: linear coefficient phi mu/k, quadratic phi^2 beta.
+TEST(SoilCoupling, PoreWaterFractionSmoothingLengthAndDrag)
+{
+    const WendlandC6<2> k(0.15);
+    auto inside = soilHalfPlane(-1.0, 0.4, true);
+    interpolateSoil(inside, k);
+    EXPECT_NEAR(inside.fluid.waterFraction[0], 0.4, 1e-3);
+    EXPECT_NEAR(inside.fluid.h[0], 0.15 / std::sqrt(0.4), 1e-3);
+    EXPECT_NEAR(inside.fluid.dragLinear[0], 0.4 * 3000.0, 1.0);
+    EXPECT_NEAR(inside.fluid.dragQuadratic[0], 0.16 * 700.0, 0.1);
+    // on the face half the kernel is soil: 1 - (1 - 0.4)/2
+    auto face = soilHalfPlane(0.0, 0.4, true);
+    interpolateSoil(face, k);
+    EXPECT_NEAR(face.fluid.waterFraction[0], 0.7, 0.01);
+    // beyond the support: free water, the lattice's h
+    auto outside = soilHalfPlane(0.31, 0.4, true);
+    interpolateSoil(outside, k);
+    EXPECT_EQ(outside.fluid.waterFraction[0], 1.0);
+    EXPECT_EQ(outside.fluid.h[0], 0.15);
+    // water of the soil's own lattice (mass phi rho0 dp^2) keeps the lattice's h inside the soil,
+    // and where it leaves the soil (a smaller rest volume than dp^2) it is not taken below h
+    auto light = soilHalfPlane(-1.0, 0.4, true);
+    light.fluid.mass[0] = 0.4 * 10.0;
+    interpolateSoil(light, k);
+    EXPECT_NEAR(light.fluid.h[0], 0.15, 1e-3);
+    auto lightOut = soilHalfPlane(0.31, 0.4, true);
+    lightOut.fluid.mass[0] = 0.4 * 10.0;
+    interpolateSoil(lightOut, k);
+    EXPECT_EQ(lightOut.fluid.h[0], 0.15);
+}
 
 TEST(SoilCoupling, PorosityAndShepardInsideAndOutside)
 {

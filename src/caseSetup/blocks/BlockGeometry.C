@@ -1,5 +1,9 @@
 #include "BlockGeometry.H"
 
+#include "SoilCoupling.H"
+
+#include <algorithm>
+
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -97,6 +101,27 @@ const SoilZone& soilZone(const Dictionary& b, const CaseSettings& settings)
                        (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
 }
 
-int supportLayers(const CaseSettings& s) { return int(std::ceil(2.0 * s.schemes.hOverDp - 1e-9)); }
+std::string supportNote(const CaseSettings& s)
+{
+    if (!s.poreWater || s.zones.empty()) return "";
+    double porosity = 1.0;
+    for (const SoilZone& z : s.zones) porosity = std::min(porosity, z.porosity);
+    std::ostringstream m;
+    m << " (with waterInSoil pore, water spreads through the pores of the least porous zone, porosity " << porosity
+      << ", to h = " << s.schemes.hOverDp * poreSmoothingRatio(porosity) << " dp)";
+    return m.str();
+}
+
+int supportLayers(const CaseSettings& s)
+{
+    double h = s.schemes.hOverDp;
+    if (s.poreWater && !s.zones.empty())
+    {
+        double porosity = 1.0;
+        for (const SoilZone& z : s.zones) porosity = std::min(porosity, z.porosity);
+        h *= poreSmoothingRatio(porosity); // water spread through the pores (SoilCoupling.H)
+    }
+    return int(std::ceil(2.0 * h - 1e-9));
+}
 
 } // namespace seep

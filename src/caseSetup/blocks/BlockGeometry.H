@@ -49,7 +49,10 @@ void hydrostatic(const CaseSettings& s, double level, double y, double& p, doubl
 // The zone a soil block names; an unknown name is an error with the nearest defined one suggested.
 const SoilZone& soilZone(const Dictionary& b, const CaseSettings& settings);
 
-// The dp layers of the kernel support, ceil(2h/dp).
+// The dp layers of the kernel support, ceil(2h/dp); with pore water, of the largest h water
+// takes in the case's soil (soil/SoilCoupling.H).
 int supportLayers(const CaseSettings& s);
+// Why supportLayers is what it is, for a message: empty, or the pore water's widest h.
+std::string supportNote(const CaseSettings& s);
 
 } // namespace seep

@@ -38,7 +38,8 @@ public:
         const int layers = b.getOrDefault<int>("layers", support);
         if (layers < support)
             b.fail("layers", "a wall needs at least " + std::to_string(support) +
-                                 " layers to fill the kernel support (2h) of the water beside it");
+                                 " layers to fill the kernel support (2h) of the water beside it" +
+                                 supportNote(build.settings));
         const auto addWall = [&](const Point2& x) {
             build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.waterMass(),
                       0.0, Kind::wall);

@@ -34,7 +34,7 @@ double waterVelocityX(const System<D>& sys, const Kernel& kernel, const Vec<D>& 
         if (f.kind[j] != Kind::fluid) return;
         const double r2 = (x - f.x[j]).squaredNorm();
         if (r2 >= support2) return;
-        const double VW = f.mass[j] / f.rho[j] * kernel.W(std::sqrt(r2));
+        const double VW = f.mixtureVolume(std::size_t(j)) * kernel.W(std::sqrt(r2));
         sumVW += VW;
         sumUW += f.v[j][0] * VW;
     });

@@ -87,7 +87,9 @@ struct RateBreakdown
     }
 };
 
-template<int D, class Kernel, class Terms = WeaklyCompressibleTerms>
+// Pore: water that fills the soil's pores (soil/SoilCoupling.H): each pair at the mean of its
+// particles' smoothing lengths, its densities partial (terms/Pair.H).
+template<int D, class Kernel, class Terms = WeaklyCompressibleTerms, bool Pore = false>
 struct FluidForces
 {
     Kernel kernel;
@@ -124,9 +126,23 @@ private:
     {
         const auto& f = sys.fluid;
         const double support2 = kernel.support() * kernel.support();
-        const double rhoa = f.rho[a], invRhoa = 1.0 / f.rho[a];
+        // pore water: a's smoothing length over the case's, its water fraction and partial density
+        [[maybe_unused]] const double ha = Pore ? f.h[a] * kernel.invH : 1.0;
+        const double phia = Pore ? f.waterFraction[a] : 1.0;
+        const double rhoa = Pore ? phia * f.rho[a] : f.rho[a], invRhoa = 1.0 / rhoa;
         const double pOverRho2a = f.p[a] * invRhoa * invRhoa;
         const Vec<D> xa = f.x[a], va = f.v[a];
+        // the pair's smoothing length over the case's; false where b lies beyond the pair's support
+        const auto pairReach = [&](Pair<D> & P, double hb) __attribute__((always_inline))
+        {
+            if constexpr (Pore)
+            {
+                P.hRatio = 0.5 * (ha + hb * kernel.invH);
+                return P.r2 < support2 * P.hRatio * P.hRatio;
+            }
+            P.hRatio = 1.0;
+            return P.r2 < support2;
+        };
         bool alone = true;
         const auto visitSet = [&](const auto& set) __attribute__((always_inline))
         {
@@ -135,15 +151,24 @@ private:
             if constexpr (Set::thin)
             {
                 if constexpr (NearThinWall)
-                    set.forEachImage(xa, support2, [&](const MirrorImage<D>& m) {
+                    set.forEachImage(xa, support2 * sys.hMaxOverH * sys.hMaxOverH, [&](const MirrorImage<D>& m) {
                         Pair<D> P;
                         P.r = xa - m.x;
                         P.r2 = P.r.squaredNorm();
+                        if (!pairReach(P, m.h)) return;
                         alone = false;
                         P.rhoa = rhoa;
                         P.invRhoa = invRhoa;
                         P.pOverRho2a = pOverRho2aSet;
-                        P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
+                        P.phia = phia;
+                        P.phib = m.phi;
+                        if constexpr (Pore)
+                        {
+                            P.gradW = kernel.F(std::sqrt(P.r2), kernel.invH / P.hRatio) * P.r;
+                            P.qab = phia * va - m.phi * m.v;
+                        }
+                        else
+                            P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
                         P.mb = m.mass;
                         P.rhob = m.rho;
                         P.Vb = m.mass / m.rho;
@@ -160,14 +185,16 @@ private:
                     Pair<D> P; // a local of each pair: the compiler keeps it in registers
                     P.r = xa - set.x[b];
                     P.r2 = P.r.squaredNorm();
-                    if (P.r2 >= support2) return;
+                    if (!pairReach(P, Pore ? set.h[b] : 0.0)) return;
                     if constexpr (NearThinWall)
                         if (set.seenThrough(xa, b)) return;
                     alone = false;
                     P.rhoa = rhoa;
                     P.invRhoa = invRhoa;
                     P.pOverRho2a = pOverRho2aSet;
-                    setUpPair(P, kernel, set, b, va);
+                    P.phia = phia;
+                    P.phib = 1.0;
+                    setUpPair<Pore>(P, kernel, set, b, va);
                     visit(P, set);
                 });
             afterSet(set);

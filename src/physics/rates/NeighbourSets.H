@@ -34,13 +34,27 @@ See also
 namespace seep {
 
 // The shared pair set-up of every set: geometry, kernel gradient, b's mass, density, pressure
-// and velocity.
-template<int D, class Kernel, class Set>
+// and velocity. Pore water (soil/SoilCoupling.H): the kernel at the pair's smoothing length,
+// P.hRatio h (set by the caller), b's partial density (its water fraction times its own), a
+// wall's mass that of the water it mirrors, and the Darcy velocities' difference.
+template<bool Pore, int D, class Kernel, class Set>
 inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, const Vec<D>& va)
 {
-    P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
-    P.mb = set.mass[b];
-    P.rhob = set.rho[b];
+    if constexpr (Pore)
+    {
+        P.gradW = kernel.F(std::sqrt(P.r2), kernel.invH / P.hRatio) * P.r;
+        const double phib = set.phi[b];
+        P.phib = phib;
+        P.mb = Set::bit == walls ? phib * set.mass[b] : set.mass[b];
+        P.rhob = phib * set.rho[b];
+        P.qab = P.phia * va - phib * set.v[b];
+    }
+    else
+    {
+        P.gradW = kernel.F(std::sqrt(P.r2)) * P.r;
+        P.mb = set.mass[b];
+        P.rhob = set.rho[b];
+    }
     const double invRhob = 1.0 / P.rhob;
     P.Vb = P.mb * invRhob;
     P.pOverRho2b = set.p[b] * invRhob * invRhob;
@@ -61,12 +75,14 @@ struct WaterNeighbours
     const Vec<D>* x;
     const double *mass, *rho, *p;
     const Vec<D>* v;
+    const double *phi, *h; // pore water only (null otherwise): water fraction, smoothing length
 
     const ThinWalls<D>& thinWalls;
 
     explicit WaterNeighbours(const System<D>& sys)
         : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
-          p(sys.fluid.p.data()), v(sys.fluid.v.data()), thinWalls(sys.thinWalls)
+          p(sys.fluid.p.data()), v(sys.fluid.v.data()), phi(sys.fluid.waterFraction.data()), h(sys.fluid.h.data()),
+          thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
     // whether a (within reach of a thin wall) sees b only through one
@@ -92,11 +108,12 @@ struct WallNeighbours
     const std::vector<double>& p;
     const std::vector<Vec<D>>& v;
     const std::vector<Vec<D>>& vNoSlip;
+    const double *phi, *h; // pore water only (null otherwise): of the water each dummy mirrors
     const ThinWalls<D>& thinWalls;
 
     explicit WallNeighbours(const System<D>& sys)
         : cells(sys.wallCells), x(sys.wall.x), mass(sys.wall.mass), rho(sys.wall.rho), p(sys.wall.p), v(sys.wall.v),
-          vNoSlip(sys.wall.vNoSlip), thinWalls(sys.thinWalls)
+          vNoSlip(sys.wall.vNoSlip), phi(sys.wall.waterFraction.data()), h(sys.wall.h.data()), thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return vNoSlip[b]; }
     static double pOverRho2a(double value) { return std::max(0.0, value); }
@@ -113,6 +130,7 @@ struct MirrorImage
     Vec<D> x;
     double mass, rho, p;
     Vec<D> v, vViscous;
+    double phi = 1.0, h = 0.0; // pore water only: the water fraction and smoothing length (0: the case's h)
 };
 
 template<int D>
@@ -129,32 +147,51 @@ struct ThinWallNeighbours
     static double pOverRho2a(double value) { return std::max(0.0, value); }
 
     // Calls f(image) for the image, within `support2` of xa, of each water particle and dummy
-    // wall that xa sees, where it lies behind a segment as seen from xa.
+    // wall that xa sees, where it lies behind a segment as seen from xa. Pore water: an image
+    // carries the water's partial density and mass (a dummy's: those of the water it mirrors),
+    // its water fraction and smoothing length.
     template<class F>
     void forEachImage(const Vec<D>& xa, double support2, F&& f) const
     {
         const ThinWalls<D>& t = sys.thinWalls;
         const auto& w = sys.fluid;
         const auto& walls = sys.wall;
+        const bool pore = sys.poreWater();
         for (std::size_t k = 0; k < t.segments.size(); ++k)
         {
             if (!t.nearSegment(xa, k)) continue;
             const Vec<D> xm = t.mirror(xa, k); // images near xa are of particles near xm
+            // pore water: rho the partial density, phi the water fraction (the hydrostatic offset
+            // is of the water's own density, rho / phi)
             const auto image = [&](const Vec<D>& xb, double mass, double rho, double p, const Vec<D>& v,
-                                   const Vec<D>& vViscous) {
+                                   const Vec<D>& vViscous, double phi, double h) {
                 const Vec<D> x = t.mirror(xb, k);
                 if ((xa - x).squaredNorm() >= support2 || !t.crosses(xa, x, k) || t.blocks(xa, xb)) return;
-                f(MirrorImage<D>{x, mass, rho, p + rho * sys.g.dot(x - xb), t.reflect(v, k), -vViscous});
+                f(MirrorImage<D>{x, mass, rho, p + rho / phi * sys.g.dot(x - xb), t.reflect(v, k), -vViscous, phi, h});
             };
             sys.fluidCells.forEachCandidate(xm, [&](int b) {
                 const auto j = std::size_t(b);
-                image(w.x[j], w.mass[j], w.rho[j], w.p[j], w.v[j], w.v[j]);
+                if (pore)
+                {
+                    const double phi = w.waterFraction[j];
+                    image(w.x[j], w.mass[j], phi * w.rho[j], w.p[j], w.v[j], w.v[j], phi, w.h[j]);
+                }
+                else
+                    image(w.x[j], w.mass[j], w.rho[j], w.p[j], w.v[j], w.v[j], 1.0, 0.0);
             });
             sys.wallCells.forEachCandidate(xm, [&](int b) {
                 const auto j = std::size_t(b);
                 // a dummy's image shows the viscous term the dummy's no-slip velocity, mirrored (image()
                 // reverses what it is given: the no-slip image of water)
-                image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], -t.reflect(walls.vNoSlip[j], k));
+                const Vec<D> vViscous = -t.reflect(walls.vNoSlip[j], k);
+                if (pore)
+                {
+                    const double phi = walls.waterFraction[j];
+                    image(walls.x[j], phi * walls.mass[j], phi * walls.rho[j], walls.p[j], walls.v[j], vViscous, phi,
+                          walls.h[j]);
+                }
+                else
+                    image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], vViscous, 1.0, 0.0);
             });
         }
     }

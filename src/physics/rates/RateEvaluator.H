@@ -4,15 +4,17 @@ Description
     state, in the order its parts depend on each other:
 
         neighbour grid of the water (and which water is within reach of a thin wall)
+        the soil seen by the water (soil/SoilCoupling.H; pore water: its water fraction and
+        smoothing length)
         pressure of the water from its density (EquationOfState.H)
         state of the boundary conditions' particles (boundaries/BoundaryCondition.H)
         state of the dummy walls (walls/WallPressure.H)
         the fused pass of the pair terms (rates/FluidForces.H)
-        the soil seen by the water, and its drag unless the integrator takes it exactly
-        (soil/SoilCoupling.H)
+        the soil's drag, unless the integrator takes it exactly (soil/SoilCoupling.H)
 
-    The pass is compiled once per kernel of system/sphSchemes and for the laminar viscosity on or
-    off (its off branch is not free: docs/architecture.md); makeRateEvaluator picks the instance.
+    The pass is compiled once per kernel of system/sphSchemes, for the laminar viscosity on or
+    off (its off branch is not free: docs/architecture.md) and for pore water or not;
+    makeRateEvaluator picks the instance.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -41,11 +43,11 @@ public:
     virtual std::string explain(const System<D>& sys, std::size_t i) const = 0;
 };
 
-template<int D, class Kernel, class Terms>
+template<int D, class Kernel, class Terms, bool Pore>
 class RateEvaluatorFor final : public RateEvaluator<D>
 {
 public:
-    RateEvaluatorFor(FluidForces<D, Kernel, Terms> forces, bool explicitDrag)
+    RateEvaluatorFor(FluidForces<D, Kernel, Terms, Pore> forces, bool explicitDrag)
         : forces_(forces), explicitDrag_(explicitDrag)
     {}
 
@@ -54,15 +56,12 @@ public:
         const Kernel& kernel = forces_.kernel;
         sys.fluidCells.build(sys.fluid.x);
         if (!sys.thinWalls.empty()) sys.thinWalls.markNear(sys.fluid.x);
+        if (sys.hasSoil()) interpolateSoil(sys, kernel);
         updateFluidPressure(sys);
         for (const auto& c : sys.conditions) c->imposeState(sys, *this);
         updateWallState(sys, kernel);
         forces_(sys);
-        if (sys.hasSoil())
-        {
-            interpolateSoil(sys, kernel);
-            if (explicitDrag_) addDrag(sys); // else the integrator applies it (DragIntegration::exact)
-        }
+        if (sys.hasSoil() && explicitDrag_) addDrag(sys); // else the integrator applies it (DragIntegration::exact)
     }
     double W(double r) const override { return forces_.kernel.W(r); }
     double support() const override { return forces_.kernel.support(); }
@@ -72,7 +71,7 @@ public:
     }
 
 private:
-    FluidForces<D, Kernel, Terms> forces_;
+    FluidForces<D, Kernel, Terms, Pore> forces_;
     bool explicitDrag_;
 
     static void updateFluidPressure(System<D>& sys)
@@ -103,8 +102,16 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
             using K = decltype(k);
             const auto make = [&](auto terms) -> std::unique_ptr<RateEvaluator<D>> {
                 using T = decltype(terms);
-                return std::make_unique<RateEvaluatorFor<D, K, T>>(FluidForces<D, K, T>::make(k, context),
-                                                                   explicitDrag);
+                if (sys.poreWater())
+                {
+                    // pore water's continuity and pressure gradient (terms/Continuity.H, PressureGradient.H)
+                    using P =
+                        ReplaceTerm<PressureGradient, PorePressureGradient, ReplaceTerm<Continuity, PoreContinuity, T>>;
+                    return std::make_unique<RateEvaluatorFor<D, K, P, true>>(
+                        FluidForces<D, K, P, true>::make(k, context), explicitDrag);
+                }
+                return std::make_unique<RateEvaluatorFor<D, K, T, false>>(FluidForces<D, K, T, false>::make(k, context),
+                                                                          explicitDrag);
             };
             // the laminar viscosity's off branch is not free: compiled out where it is off
             // (docs/architecture.md, "The fused pass and its terms")
@@ -113,5 +120,9 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
         },
         kernel);
 }
+
+// The 2-D evaluators are compiled once, in RateEvaluator.C (the pass's instances take most of a
+// program's build otherwise).
+extern template std::unique_ptr<RateEvaluator<2>> makeRateEvaluator<2>(const SchemeSettings&, const System<2>&);
 
 } // namespace seep

@@ -24,15 +24,39 @@ Description
       Lambda_a = lambda_a I + T_a,  lambda_a = S_a (m_a/rho_a + beta_a |v_a|),  T_a = S_a Dev_a / rho_a
     (dragRate, dragDeviatorRate); the quadratic term is isotropic. Without a bedded zone the
     deviator arrays are not allocated and no loop reads them.
+
+    Pore water (constant/porousProperties `waterInSoil pore`, docs/model.md section 1): the water
+    fills the pores and moves at the pore velocity v. Each water particle (buffers too) also gets
+      phi_w,a = 1 - min(S_a, 1) (1 - phi_a)   its volume fraction of the mixture
+      h_a = h max(1, m_a / (phi_w,a rho0 dp^D))^(1/D), at most hMax   its smoothing length
+    (the spacing of its own pore space: water from free water spreads to dp phi^(-1/D) in the
+    soil, water filled on the soil's lattice keeps dp), and the drag law's Darcy velocity is
+    q = phi_w v, so the coefficients the water sees are phi_w mu/k and phi_w^2 beta (and phi_w
+    times a bedded soil's deviator). The soil's sums keep the case's h: the soil is on the lattice.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "System.H"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace seep {
+
+// The smoothing length of pore water: that of its own rest volume m/(phi_w rho0), the lattice
+// spacing's h where that is smaller (water from the soil's lattice that left the soil keeps the
+// time step and the neighbours of free water), hMax at most (the neighbour grids' reach).
+inline double poreSmoothingLength(double h, double hMaxOverH, double restVolumeOverDpD, int D)
+{
+    const double ratio = std::max(1.0, restVolumeOverDpD);
+    return h * std::min(hMaxOverH, D == 2 ? std::sqrt(ratio) : std::cbrt(ratio));
+}
+
+// The largest smoothing length of pore water over the case's h: that of water from free water
+// (mass rho0 dp^D) in the least porous zone, porosity^(-1/D) (2-D).
+inline double poreSmoothingRatio(double leastPorosity) { return 1.0 / std::sqrt(leastPorosity); }
 
 namespace detail {
 
@@ -42,55 +66,80 @@ namespace detail {
 // particle pressed closer than that.
 constexpr double maxWallShare = 0.75;
 
+// What the soil shows a point x (the description above): S, the porosity and the drag
+// coefficients; in free water S = 0, porosity 1, no drag.
+template<int D>
+struct SoilSample
+{
+    double shepard = 0.0, porosity = 1.0, linear = 0.0, quadratic = 0.0;
+    Deviator<D> deviator = Deviator<D>::Zero();
+
+    // The water's volume fraction of the mixture: 1 - S (1 - porosity), S taken at most 1.
+    double waterFraction() const { return 1.0 - std::min(shepard, 1.0) * (1.0 - porosity); }
+};
+
 template<bool Bedded, int D, class Kernel>
+SoilSample<D> sampleSoil(const System<D>& sys, const Kernel& kernel, const Vec<D>& x)
+{
+    const auto& s = sys.soil;
+    const double support2 = kernel.support() * kernel.support();
+    double S = 0.0, sumPhi = 0.0, sumLin = 0.0, sumQuad = 0.0;
+    [[maybe_unused]] Deviator<D> sumDev = Deviator<D>::Zero();
+    sys.soilCells.forEachCandidate(x, [&](int j) {
+        const double r2 = (x - s.x[j]).squaredNorm();
+        if (r2 >= support2) return;
+        const double VW = s.volume[j] * kernel.W(std::sqrt(r2));
+        S += VW;
+        sumPhi += s.porosity[j] * VW;
+        sumLin += s.dragLinear[j] * VW;
+        sumQuad += s.dragQuadratic[j] * VW;
+        if constexpr (Bedded) sumDev += s.dragDeviator[j] * VW;
+    });
+    SoilSample<D> out;
+    if (!(S > 0.0)) return out;
+    // the walls' share of the kernel, completed by the soil that the water beside them sees:
+    // S / (1 - sum_w V_w W_aw) (the description above)
+    double wallShare = 0.0;
+    sys.wallCells.forEachCandidate(x, [&](int j) {
+        const double r2 = (x - sys.wall.x[j]).squaredNorm();
+        if (r2 < support2) wallShare += sys.wall.mass[j] * kernel.W(std::sqrt(r2));
+    });
+    wallShare /= sys.constants.eos.rho0; // a wall particle's volume: its mass of water at rho0
+    out.shepard = S / (1.0 - std::min(wallShare, maxWallShare));
+    out.porosity = sumPhi / S;
+    out.linear = sumLin / S;
+    out.quadratic = sumQuad / S;
+    if constexpr (Bedded) out.deviator = sumDev / S;
+    return out;
+}
+
+template<bool Bedded, bool Pore, int D, class Kernel>
 void interpolateSoilOver(System<D>& sys, const Kernel& kernel)
 {
     auto& f = sys.fluid;
-    const auto& s = sys.soil;
-    const double support2 = kernel.support() * kernel.support();
     const long n = long(f.size());
+    [[maybe_unused]] const double dpD = std::pow(sys.dp, D), rho0 = sys.constants.eos.rho0;
 
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        if (f.kind[i] != Kind::fluid) continue;
-        double S = 0.0, sumPhi = 0.0, sumLin = 0.0, sumQuad = 0.0;
-        [[maybe_unused]] Deviator<D> sumDev = Deviator<D>::Zero();
-        const Vec<D> xi = f.x[i];
-        sys.soilCells.forEachCandidate(xi, [&](int j) {
-            const double r2 = (xi - s.x[j]).squaredNorm();
-            if (r2 >= support2) return;
-            const double VW = s.volume[j] * kernel.W(std::sqrt(r2));
-            S += VW;
-            sumPhi += s.porosity[j] * VW;
-            sumLin += s.dragLinear[j] * VW;
-            sumQuad += s.dragQuadratic[j] * VW;
-            if constexpr (Bedded) sumDev += s.dragDeviator[j] * VW;
-        });
-        if (S > 0.0)
+        // pore water: buffers too, whose partial density and kernel the water's pairs read
+        if (f.kind[i] != Kind::fluid && !Pore) continue;
+        const SoilSample<D> s = sampleSoil<Bedded>(sys, kernel, f.x[i]);
+        f.soilShepard[i] = s.shepard;
+        f.porosity[i] = s.porosity;
+        // the drag law's Darcy velocity is q = phi_w v for pore water at the pore velocity v:
+        // (mu/k) q / rho + beta |q| q = phi_w (mu/k) v / rho + phi_w^2 beta |v| v
+        [[maybe_unused]] double phiW = 1.0;
+        if constexpr (Pore)
         {
-            // the walls' share of the kernel, completed by the soil that the water beside them
-            // sees: S / (1 - sum_w V_w W_aw) (the description above)
-            double wallShare = 0.0;
-            sys.wallCells.forEachCandidate(xi, [&](int j) {
-                const double r2 = (xi - sys.wall.x[j]).squaredNorm();
-                if (r2 < support2) wallShare += sys.wall.mass[j] * kernel.W(std::sqrt(r2));
-            });
-            wallShare /= sys.constants.eos.rho0; // a wall particle's volume: its mass of water at rho0
-            f.soilShepard[i] = S / (1.0 - std::min(wallShare, maxWallShare));
-            f.porosity[i] = sumPhi / S;
-            f.dragLinear[i] = sumLin / S;
-            f.dragQuadratic[i] = sumQuad / S;
-            if constexpr (Bedded) f.dragDeviator[i] = sumDev / S;
+            phiW = s.waterFraction();
+            f.waterFraction[i] = phiW;
+            f.h[i] = poreSmoothingLength(sys.h, sys.hMaxOverH, f.mass[i] / (phiW * rho0 * dpD), D);
         }
-        else
-        {
-            f.soilShepard[i] = 0.0;
-            f.porosity[i] = 1.0;
-            f.dragLinear[i] = 0.0;
-            f.dragQuadratic[i] = 0.0;
-            if constexpr (Bedded) f.dragDeviator[i].setZero();
-        }
+        f.dragLinear[i] = phiW * s.linear;
+        f.dragQuadratic[i] = phiW * phiW * s.quadratic;
+        if constexpr (Bedded) f.dragDeviator[i] = phiW * s.deviator;
     }
 }
 
@@ -106,13 +155,19 @@ void interpolateSoil(System<D>& sys, const Kernel& kernel)
     if (bedded != f.use().anisotropic || (bedded && sys.soil.dragDeviator.size() != sys.soil.size()))
         throw std::logic_error("interpolateSoil: the water's anisotropic arrays (FluidParticles::use) do not match "
                                "the soil's dragDeviator");
-    if (bedded)
-        detail::interpolateSoilOver<true>(sys, kernel);
+    const auto over = [&](auto beddedTag, auto poreTag) {
+        detail::interpolateSoilOver<decltype(beddedTag)::value, decltype(poreTag)::value>(sys, kernel);
+    };
+    using yes = std::true_type;
+    using no = std::false_type;
+    if (f.use().pore)
+        bedded ? over(yes{}, yes{}) : over(no{}, yes{});
     else
-        detail::interpolateSoilOver<false>(sys, kernel);
+        bedded ? over(yes{}, no{}) : over(no{}, no{});
 }
 
 // Drag decay rate lambda_a = S_a (mu/(k rho_a) + beta |v_a|): dv_a/dt = ... - lambda_a v_a
+// (pore water: with the coefficients the water sees, interpolateSoil)
 // (in a bedded soil the isotropic part of the decay tensor, mu/k then the isotropic part m_a).
 template<int D>
 inline double dragRate(const FluidParticles<D>& f, std::size_t i)

@@ -38,7 +38,7 @@ struct ArtificialViscosity
     {
         const double vr = P.vab.dot(P.r);
         if (vr >= 0.0) return;
-        const double pi = -alphaC0H * vr / ((P.r2 + eta2) * 0.5 * (P.rhoa + P.rhob));
+        const double pi = -alphaC0H * P.hRatio * vr / ((P.r2 + eta2 * P.hRatio * P.hRatio) * 0.5 * (P.rhoa + P.rhob));
         R.dvdt -= P.mb * pi * P.gradW;
     }
 };

@@ -16,6 +16,10 @@ Description
     MolteniColagrossi). Kept apart from continuity in Rates::diffusion: the Verlet update lags it
     (timeIntegration/VerletIntegrator.H).
 
+    Pore water (soil/SoilCoupling.H; the pair's rho the partial densities phi_w rho_w): the
+    differences are of the water's own density rho_w, which is hydrostatic across a soil's face
+    where the partial density jumps; V_b is b's volume of mixture and h the pair's.
+
 Usage
     system/sphSchemes:
         densityDiffusion { type Fourtakas; delta 0.05; }   // or MolteniColagrossi, none
@@ -51,8 +55,8 @@ struct DensityDiffusion
     void add(const Pair<D>& P, Rates<D>& R) const
     {
         const double rhoH = rho0OverC02 * g.template head<D>().dot(P.r); // rho0 g.(x_a - x_b) / c0^2
-        const double psi = 2.0 * (P.rhoa - P.rhob - rhoH) / P.r2;
-        R.diffusion += deltaHC0 * P.Vb * psi * P.r.dot(P.gradW);
+        const double psi = 2.0 * (P.rhoa / P.phia - P.rhob / P.phib - rhoH) / P.r2;
+        R.diffusion += deltaHC0 * P.hRatio * P.Vb * psi * P.r.dot(P.gradW);
     }
 };
 

@@ -27,6 +27,12 @@ struct Pair
     double invRhoa;                // 1 / rho_a
     Vec<D> vab;                    // v_a - v_b with b's own velocity (continuity, artificial viscosity)
     Vec<D> vabVisc;                // v_a - v_b with the velocity b shows the viscous term (walls: no-slip)
+    // Pore water (soil/SoilCoupling.H) only, else 1: the pair's smoothing length (the mean of a's
+    // and b's) over the case's h, and a's and b's water fractions; rho above is then the water's
+    // partial density phi_w rho_w and m_b b's water mass (a wall's: those of the water it
+    // mirrors), and qab = phi_a v_a - phi_b v_b the difference of their Darcy velocities
+    double hRatio, phia, phib;
+    Vec<D> qab;
 };
 
 // What the pair terms add up for particle a. Each term adds to one of the three.

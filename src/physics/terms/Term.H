@@ -87,6 +87,17 @@ struct WithoutTermOf<Term, std::tuple<Ts...>>
 template<class Term, class Terms>
 using WithoutTerm = typename WithoutTermOf<Term, Terms>::type;
 
+// The list of terms Terms with Old replaced by New, in its place.
+template<class Old, class New, class Terms>
+struct ReplaceTermOf;
+template<class Old, class New, class... Ts>
+struct ReplaceTermOf<Old, New, std::tuple<Ts...>>
+{
+    using type = std::tuple<std::conditional_t<std::is_same_v<Old, Ts>, New, Ts>...>;
+};
+template<class Old, class New, class Terms>
+using ReplaceTerm = typename ReplaceTermOf<Old, New, Terms>::type;
+
 // The sphSchemes keywords of a list of terms (std::tuple<Terms...>).
 template<class Terms>
 std::set<std::string> termKeywords()

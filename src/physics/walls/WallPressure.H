@@ -5,6 +5,11 @@ Description
     and the no-slip velocity the viscous term sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
     Negative wall pressure is cut to zero so that a free surface does not stick to the wall.
     A dummy sums only the water it sees: none through a thin wall (walls/ThinWalls.H).
+    Pore water (soil/SoilCoupling.H): each water particle weighs with its own smoothing length,
+    and the dummy takes the
+    water fraction phi_w and the smoothing length of the water it sees, averaged alike: a dummy
+    stands in for the water beside it, in the soil as in free water (rates/NeighbourSets.H gives
+    it that water's partial mass and density in the pairs).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -16,7 +21,7 @@ namespace detail {
 
 // The state of the dummies `w` from the water each sees: sees(i, j) says whether dummy i sees
 // water particle j (thin walls cut sight: walls/ThinWalls.H).
-template<int D, class Kernel, class Sees>
+template<bool Pore, int D, class Kernel, class Sees>
 void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kernel, Sees&& sees)
 {
     const auto& f = sys.fluid;
@@ -29,17 +34,32 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
     for (long i = 0; i < n; ++i)
     {
         double sumW = 0.0, sumPW = 0.0, sumRhoRW = 0.0;
+        [[maybe_unused]] double sumPhiW = 0.0, sumHW = 0.0;
         Vec<D> sumVW = Vec<D>::Zero();
         const Vec<D> xi = w.x[i];
         sys.fluidCells.forEachCandidate(xi, [&](int j) {
             const Vec<D> r = xi - f.x[j];
             const double r2 = r.squaredNorm();
-            if (r2 >= support2) return;
-            if (!sees(std::size_t(i), j)) return;
-            const double W = kernel.W(std::sqrt(r2));
+            double W;
+            if constexpr (Pore)
+            {
+                const double hRatio = f.h[std::size_t(j)] * kernel.invH;
+                if (r2 >= support2 * hRatio * hRatio) return;
+                if (!sees(std::size_t(i), j)) return;
+                W = kernel.W(std::sqrt(r2), kernel.invH / hRatio);
+                sumRhoRW += f.rho[j] * g.dot(r) * W;
+                sumPhiW += f.waterFraction[std::size_t(j)] * W;
+                sumHW += f.h[std::size_t(j)] * W;
+            }
+            else
+            {
+                if (r2 >= support2) return;
+                if (!sees(std::size_t(i), j)) return;
+                W = kernel.W(std::sqrt(r2));
+                sumRhoRW += f.rho[j] * g.dot(r) * W;
+            }
             sumW += W;
             sumPW += f.p[j] * W;
-            sumRhoRW += f.rho[j] * g.dot(r) * W;
             sumVW += f.v[j] * W;
         });
         if (sumW > 0.0)
@@ -48,14 +68,37 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
             w.p[i] = pw;
             w.rho[i] = eos.density(pw);
             w.vNoSlip[i] = 2.0 * w.v[i] - sumVW / sumW;
+            if constexpr (Pore)
+            {
+                w.waterFraction[i] = sumPhiW / sumW;
+                w.h[i] = sumHW / sumW;
+            }
         }
         else
         {
             w.p[i] = 0.0;
             w.rho[i] = eos.rho0;
             w.vNoSlip[i] = w.v[i];
+            if constexpr (Pore)
+            {
+                w.waterFraction[i] = 1.0;
+                w.h[i] = sys.h;
+            }
         }
     }
+}
+
+template<int D, class Kernel, class Sees>
+void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kernel, Sees&& sees)
+{
+    if (sys.poreWater())
+    {
+        w.waterFraction.resize(w.size(), 1.0);
+        w.h.resize(w.size(), sys.h);
+        updateDummies<true>(w, sys, kernel, sees);
+    }
+    else
+        updateDummies<false>(w, sys, kernel, sees);
 }
 
 } // namespace detail
