@@ -2,9 +2,10 @@
 Description
     SPH interpolation of the water's fields at an arbitrary point, Shepard-normalised, over fluid
     (and buffer) particles together with the dummy wall particles, so that a point at a wall still
-    reads the wall's extrapolated pressure. Volumes are m/rho. A point sees what a particle
-    there would see: nothing through a thin wall, the thin walls' dummies of its side
-    (walls/ThinWalls.H).
+    reads the wall's extrapolated pressure. Volumes are m/rho (pore water's: its volume of mixture,
+    m/(phi_w rho), each water particle's kernel at its own smoothing length: SoilCoupling.H). A
+    point sees what a particle there would see: nothing through a thin wall, the thin walls'
+    dummies of its side (walls/ThinWalls.H).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -27,17 +28,25 @@ struct PointSample
     bool wet() const { return fluidShepard >= 0.5 * (1.0 - std::min(1.0, wallShepard)); }
 };
 
+// V_j W(x - x_j) of water particle j at x, 0 beyond its support (pore water: at its own h).
+template<int D>
+double waterWeight(const System<D>& sys, const RateEvaluator<D>& k, std::size_t j, double r2)
+{
+    const auto& f = sys.fluid;
+    if (!sys.poreWater()) return r2 < k.support() * k.support() ? f.mass[j] / f.rho[j] * k.W(std::sqrt(r2)) : 0.0;
+    const double reach = k.support() * f.h[j] / sys.h;
+    return r2 < reach * reach ? f.mixtureVolume(j) * k.W(std::sqrt(r2), f.h[j]) : 0.0;
+}
+
 template<int D>
 double fluidShepard(const System<D>& sys, const RateEvaluator<D>& k, const Vec<D>& x)
 {
-    const double support2 = k.support() * k.support();
     const auto& f = sys.fluid;
     const bool near = !sys.thinWalls.empty() && sys.thinWalls.near(x);
     double s = 0.0;
     sys.fluidCells.forEachCandidate(x, [&](int j) {
-        const double r2 = (x - f.x[j]).squaredNorm();
-        if (r2 >= support2 || (near && sys.thinWalls.blocks(x, f.x[j]))) return;
-        s += f.mixtureVolume(std::size_t(j)) * k.W(std::sqrt(r2));
+        if (near && sys.thinWalls.blocks(x, f.x[j])) return;
+        s += waterWeight(sys, k, std::size_t(j), (x - f.x[j]).squaredNorm());
     });
     return s;
 }
@@ -53,9 +62,9 @@ PointSample<D> samplePoint(const System<D>& sys, const RateEvaluator<D>& k, cons
     const ThinWalls<D>& t = sys.thinWalls;
     const bool near = !t.empty() && t.near(x);
     sys.fluidCells.forEachCandidate(x, [&](int j) {
-        const double r2 = (x - f.x[j]).squaredNorm();
-        if (r2 >= support2 || (near && t.blocks(x, f.x[j]))) return;
-        const double VW = f.mixtureVolume(std::size_t(j)) * k.W(std::sqrt(r2));
+        if (near && t.blocks(x, f.x[j])) return;
+        const double VW = waterWeight(sys, k, std::size_t(j), (x - f.x[j]).squaredNorm());
+        if (VW == 0.0) return;
         out.fluidShepard += VW;
         sumP += f.p[j] * VW;
         sumU += f.v[j] * VW;

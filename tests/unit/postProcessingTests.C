@@ -1,6 +1,8 @@
 // Function objects measured on particle sets whose answer is known exactly.
+#include "FreeSurface.H"
 #include "FunctionObject.H"
 #include "InputErrorText.H"
+#include "Interpolation.H"
 #include "SectionFlow.H"
 #include "SteadyApproach.H"
 
@@ -356,4 +358,54 @@ TEST(SteadyApproach, NotSlowingOvershootAndFirstChecks)
     EXPECT_DOUBLE_EQ(after({{0.1, 0.1}, {0.05, -0.04}}), 0.05);           // overshoot
     EXPECT_DOUBLE_EQ(after({{0.1, 0.001}, {0.05, 0.04}}), 0.05);          // moved after a jitter
     EXPECT_DOUBLE_EQ(after({{0.0, 0.0}}, 0), 0.0);                        // no column to compare
+}
+
+// Pore water's interpolation (Interpolation.H): each particle's kernel at its own smoothing length.
+// Water from free water spread through pores of porosity 0.5 lies on a lattice of spacing
+// dp/sqrt(0.5) with h = 1.5 dp/sqrt(0.5) and volumes of mixture m/(phi_w rho) = spacing^2: its
+// Shepard sum is that of a lattice at h = 1.5 spacings, 1 within the kernel's 0.5 % lattice error
+// (Kernel.LatticeSumIsCloseToOne); the case's h (1.06 spacings) is off by several times that, and
+// the free surface (Shepard 0.5) of the lattice lies half a spacing above its top row, within a
+// tenth of a spacing. Measured on 2026-12-23: 0.30 % off with the particles' own h, 6.0 % with the
+// case's; the surface 0.498-0.500 spacings above the top row (with the case's h the Darcy dam's
+// surface RMS was 1.27 % of H1 at dp = 0.5 m, 0.63 % with the particles' own: docs/accuracy.md).
+TEST(FunctionObjects, PoreWaterIsInterpolatedWithEachParticlesOwnKernel)
+{
+    System<2> sys;
+    sys.dp = 0.1;
+    sys.h = 0.15;
+    const double phi = 0.5, s = sys.dp / std::sqrt(phi);
+    sys.hMaxOverH = 1.0 / std::sqrt(phi);
+    int id = 0;
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < 20; ++j)
+            sys.fluid.add(Vec<2>((i + 0.5) * s, (j + 0.5) * s), Vec<2>::Zero(), 1000.0, 0.0, 10.0, Kind::fluid, id++);
+    sys.fluid.use({false, true, false, true});
+    for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+    {
+        sys.fluid.waterFraction[i] = phi;
+        sys.fluid.h[i] = sys.h / std::sqrt(phi);
+    }
+    sys.domainMin = Vec<2>(-1, -1);
+    sys.domainMax = Vec<2>(6, 5);
+    sys.setUpCellLists(2.0 * sys.h);
+    sys.fluidCells.build(sys.fluid.x);
+    const auto rates = makeRateEvaluator(SchemeSettings{}, sys);
+    double worstOwn = 0.0, worstCase = 0.0;
+    for (const Vec<2>& x : {Vec<2>(2.0, 1.2), Vec<2>(2.03, 1.31), Vec<2>(1.77, 0.93), Vec<2>(2.5, 1.5)})
+    {
+        worstOwn = std::max(worstOwn, std::abs(fluidShepard(sys, *rates, x) - 1.0));
+        double atH = 0.0; // the same sum with the case's h for every particle
+        for (std::size_t j = 0; j < sys.fluid.size(); ++j)
+        {
+            const double r = (x - sys.fluid.x[j]).norm();
+            if (r < rates->support()) atH += sys.fluid.mixtureVolume(j) * rates->W(r);
+        }
+        worstCase = std::max(worstCase, std::abs(atH - 1.0));
+    }
+    EXPECT_LT(worstOwn, 5e-3);
+    EXPECT_GT(worstCase, 2.0 * worstOwn) << "the case's h is no worse on this lattice: the test tells nothing";
+    const double top = 19.5 * s;
+    const auto heights = FreeSurface<2>::surfaceHeights(sys, *rates, {1.5, 2.0, 2.5}, 0.0, 5.0, 0.5);
+    for (double y : heights) EXPECT_NEAR(y, top + 0.5 * s, 0.1 * s);
 }

@@ -39,6 +39,8 @@ public:
     // The kernel, for post-processing (probes, free surface).
     virtual double W(double r) const = 0;
     virtual double support() const = 0;
+    // The same at another smoothing length hp (pore water's own: SoilCoupling.H).
+    virtual double W(double r, double hp) const = 0;
     // The rates of water particle i term by term, at the state of the last evaluate() (Divergence.H).
     virtual std::string explain(const System<D>& sys, std::size_t i) const = 0;
 };
@@ -64,6 +66,7 @@ public:
         if (sys.hasSoil() && explicitDrag_) addDrag(sys); // else the integrator applies it (DragIntegration::exact)
     }
     double W(double r) const override { return forces_.kernel.W(r); }
+    double W(double r, double hp) const override { return forces_.kernel.W(r, 1.0 / hp); }
     double support() const override { return forces_.kernel.support(); }
     std::string explain(const System<D>& sys, std::size_t i) const override
     {
