@@ -2,6 +2,7 @@
 
 #include "BlockOverlaps.H"
 #include "BlockType.H"
+#include "RateEvaluator.H"
 #include "SoilCoupling.H"
 
 #include <algorithm>
@@ -50,28 +51,15 @@ void fillPores(ParticleTable& t, const CaseSettings& settings, double dp)
     const auto [lo, hi] = boundingBox(sys.soil.x);
     sys.domainMin = lo;
     sys.domainMax = hi;
-    const auto fill = [&](const auto& kernel) {
-        sys.setUpCellLists(kernel.support());
-        for (std::size_t i : water)
-        {
-            const Vec<2> x(t.positions[i][0], t.positions[i][1]);
-            const double phi = detail::sampleSoil<false>(sys, kernel, x).waterFraction();
-            t.mass[i] *= phi;
-            for (double& u : t.U[i]) u /= phi;
-        }
-    };
-    const double h = sys.h;
-    switch (settings.schemes.kernel)
+    // the solver's kernel (RateEvaluator: W, support), as makeRateEvaluator picks it
+    const auto kernel = makeRateEvaluator(settings.schemes, sys);
+    sys.setUpCellLists(kernel->support());
+    for (std::size_t i : water)
     {
-    case KernelType::wendlandC6:
-        fill(WendlandC6<2>(h));
-        break;
-    case KernelType::wendlandC2:
-        fill(WendlandC2<2>(h));
-        break;
-    case KernelType::cubicSpline:
-        fill(CubicSpline<2>(h));
-        break;
+        const Vec<2> x(t.positions[i][0], t.positions[i][1]);
+        const double phi = detail::sampleSoil<false>(sys, *kernel, x).waterFraction();
+        t.mass[i] *= phi;
+        for (double& u : t.U[i]) u /= phi;
     }
 }
 

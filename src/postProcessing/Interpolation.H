@@ -33,9 +33,10 @@ template<int D>
 double waterWeight(const System<D>& sys, const RateEvaluator<D>& k, std::size_t j, double r2)
 {
     const auto& f = sys.fluid;
-    if (!sys.poreWater()) return r2 < k.support() * k.support() ? f.mass[j] / f.rho[j] * k.W(std::sqrt(r2)) : 0.0;
-    const double reach = k.support() * f.h[j] / sys.h;
-    return r2 < reach * reach ? f.mixtureVolume(j) * k.W(std::sqrt(r2), f.h[j]) : 0.0;
+    const bool pore = sys.poreWater();
+    const double reach = pore ? k.support() * f.h[j] / sys.h : k.support();
+    if (r2 >= reach * reach) return 0.0;
+    return f.mixtureVolume(j) * (pore ? k.W(std::sqrt(r2), f.h[j]) : k.W(std::sqrt(r2)));
 }
 
 template<int D>

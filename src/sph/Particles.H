@@ -76,8 +76,6 @@ struct FluidParticles
     std::size_t size() const { return x.size(); }
     const FluidArrayUse& use() const { return use_; }
 
-    // The water fraction (1 unless use().pore).
-    double fraction(std::size_t i) const { return use_.pore ? waterFraction[i] : 1.0; }
     // The volume of mixture a particle stands for, m / (phi_w rho): its water's volume over the
     // water fraction (the SPH volume of sums and interpolations).
     double mixtureVolume(std::size_t i) const

@@ -732,6 +732,33 @@ SteadyDomain sheetPile(double d, double T, double halfLength, double meshSize, d
     return dom;
 }
 
+// Solves domainAt(scale) on the meshes of scales 4, 2 and 1 (each twice as fine as the one
+// before): each conserves its flow (no imbalance, the second reservoir takes what the first gives)
+// and the discharge's error against exactQ falls at first order, by 0.7 or more per halving (the
+// singular corners' r^(1/2) on a linearly graded mesh), to within `finest` on the finest. Calls
+// each(scale, solution, Q / exactQ - 1, seconds the solve took) for what a flow checks besides.
+template<class DomainAt, class Each>
+void expectFirstOrderDischarge(double exactQ, double finest, const DomainAt& domainAt, const Each& each,
+                               const std::string& label)
+{
+    std::vector<double> qErr;
+    for (double scale : {4.0, 2.0, 1.0})
+    {
+        const SteadyDomain dom = domainAt(scale);
+        const auto t0 = std::chrono::steady_clock::now();
+        const FiniteElementSolution s = solveFiniteElementSeepage(dom);
+        const double time = secondsSince(t0);
+        const double q = s.flows.reservoirInflow[0];
+        qErr.push_back(std::abs(q / exactQ - 1));
+        each(scale, s, q / exactQ - 1, time);
+        EXPECT_LE(std::abs(s.flows.imbalance), 1e-9 * q) << label;
+        EXPECT_NEAR(-s.flows.reservoirInflow[1], q, 1e-9 * q) << label;
+    }
+    EXPECT_GT(std::log2(qErr[0] / qErr[1]), 0.7) << label;
+    EXPECT_GT(std::log2(qErr[1] / qErr[2]), 0.7) << label;
+    EXPECT_LT(qErr.back(), finest) << label;
+}
+
 } // namespace
 
 // The layer reaches 4 T either side: the far field's slowest mode decays as exp(-pi |x| / (2 T)),
@@ -757,14 +784,8 @@ TEST(SheetPile, DischargeAndExitGradientOfTheConformalMap)
             EXPECT_NEAR(exactQ, 0.5 * K * dH, 1e-15);
         }
         EXPECT_NEAR(exitGradient(0), M_PI * dH / (4 * T * lambda * ellipticK(lambda)), 1e-12);
-        std::vector<double> qErr;
-        for (double scale : {4.0, 2.0, 1.0})
-        {
-            const auto t0 = std::chrono::steady_clock::now();
-            const FiniteElementSolution s =
-                solveFiniteElementSeepage(sheetPile(d, T, 4 * T, 0.5 * scale, 0.01 * scale));
-            const double time = secondsSince(t0);
-            const double q = s.flows.reservoirInflow[0];
+        const auto domainAt = [&](double scale) { return sheetPile(d, T, 4 * T, 0.5 * scale, 0.01 * scale); };
+        const auto each = [&](double scale, const FiniteElementSolution& s, double qError, double time) {
             const std::vector<BoundaryGradient> g = s.exitGradient({{0, 0}, {4 * T, 0}});
             ASSERT_FALSE(g.empty());
             // the first edge next to the pile, against the exact gradient at its midpoint; and the
@@ -778,24 +799,19 @@ TEST(SheetPile, DischargeAndExitGradientOfTheConformalMap)
                 sum += e.normal * l;
                 exact += exitGradient(e.distance) * l;
             }
-            qErr.push_back(std::abs(q / exactQ - 1));
             std::printf("[ measured ] sheet pile d/T = %.2f, mesh %.2f (tip %.3f): %zu nodes, %.3f s: Q / exact - 1 = "
                         "%.2e; exit gradient %.5f at x = %.4f: %.2e, over the first metre %.2e\n",
-                        d / T, 0.5 * scale, 0.01 * scale, s.nodes.size(), time, q / exactQ - 1, g[0].normal,
-                        g[0].distance, first, sum / exact - 1);
-            EXPECT_LE(std::abs(s.flows.imbalance), 1e-9 * q);
-            EXPECT_NEAR(-s.flows.reservoirInflow[1], q, 1e-9 * q);
+                        d / T, 0.5 * scale, 0.01 * scale, s.nodes.size(), time, qError, g[0].normal, g[0].distance,
+                        first, sum / exact - 1);
             if (scale == 1.0)
             {
-                // first order in the mesh size (the tip's r^(1/2) on a linearly graded mesh): measured
-                // 0.83 to 0.93 per halving, asserted 0.7
-                EXPECT_GT(std::log2(qErr[0] / qErr[1]), 0.7);
-                EXPECT_GT(std::log2(qErr[1] / qErr[2]), 0.7);
-                EXPECT_LT(qErr.back(), 2e-3);
                 EXPECT_LT(std::abs(first), 0.02);
                 EXPECT_LT(std::abs(sum / exact - 1), 5e-3);
             }
-        }
+        };
+        // first order in the mesh size (the tip's r^(1/2) on a linearly graded mesh): measured
+        // 0.83 to 0.93 per halving, asserted 0.7
+        expectFirstOrderDischarge(exactQ, 2e-3, domainAt, each, "d = " + std::to_string(d));
     }
 }
 
@@ -831,20 +847,13 @@ TEST(Weir, DischargeOfTheConformalMap)
     {
         const double lambda = std::tanh(M_PI * b / (2 * T));
         const double exactQ = K * dH * ellipticK(std::sqrt(1 - lambda * lambda)) / (2 * ellipticK(lambda));
-        std::vector<double> qErr;
-        for (double scale : {4.0, 2.0, 1.0})
-        {
-            const FiniteElementSolution s = solveFiniteElementSeepage(weir(b, T, 4 * T, 0.5 * scale, 0.01 * scale));
-            const double q = s.flows.reservoirInflow[0];
-            qErr.push_back(std::abs(q / exactQ - 1));
-            std::printf("[ measured ] weir b/T = %.2f, mesh %.2f (corners %.3f): %zu nodes: Q / exact - 1 = %.2e\n",
-                        b / T, 0.5 * scale, 0.01 * scale, s.nodes.size(), q / exactQ - 1);
-            EXPECT_LE(std::abs(s.flows.imbalance), 1e-9 * q);
-            EXPECT_NEAR(-s.flows.reservoirInflow[1], q, 1e-9 * q);
-        }
-        EXPECT_GT(std::log2(qErr[0] / qErr[1]), 0.7) << "b = " << b;
-        EXPECT_GT(std::log2(qErr[1] / qErr[2]), 0.7) << "b = " << b;
-        EXPECT_LT(qErr.back(), 3e-3) << "b = " << b;
+        expectFirstOrderDischarge(
+            exactQ, 3e-3, [&](double scale) { return weir(b, T, 4 * T, 0.5 * scale, 0.01 * scale); },
+            [&](double scale, const FiniteElementSolution& s, double qError, double) {
+                std::printf("[ measured ] weir b/T = %.2f, mesh %.2f (corners %.3f): %zu nodes: Q / exact - 1 = %.2e\n",
+                            b / T, 0.5 * scale, 0.01 * scale, s.nodes.size(), qError);
+            },
+            "b = " + std::to_string(b));
     }
 }
 

@@ -101,11 +101,22 @@ const SoilZone& soilZone(const Dictionary& b, const CaseSettings& settings)
                        (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
 }
 
+namespace {
+
+// The porosity of the least porous zone (1 without zones).
+double leastPorosity(const CaseSettings& s)
+{
+    double porosity = 1.0;
+    for (const SoilZone& z : s.zones) porosity = std::min(porosity, z.porosity);
+    return porosity;
+}
+
+} // namespace
+
 std::string supportNote(const CaseSettings& s)
 {
     if (!s.poreWater || s.zones.empty()) return "";
-    double porosity = 1.0;
-    for (const SoilZone& z : s.zones) porosity = std::min(porosity, z.porosity);
+    const double porosity = leastPorosity(s);
     std::ostringstream m;
     m << " (with waterInSoil pore, water spreads through the pores of the least porous zone, porosity " << porosity
       << ", to h = " << s.schemes.hOverDp * poreSmoothingRatio(porosity) << " dp)";
@@ -115,12 +126,7 @@ std::string supportNote(const CaseSettings& s)
 int supportLayers(const CaseSettings& s)
 {
     double h = s.schemes.hOverDp;
-    if (s.poreWater && !s.zones.empty())
-    {
-        double porosity = 1.0;
-        for (const SoilZone& z : s.zones) porosity = std::min(porosity, z.porosity);
-        h *= poreSmoothingRatio(porosity); // water spread through the pores (SoilCoupling.H)
-    }
+    if (s.poreWater) h *= poreSmoothingRatio(leastPorosity(s)); // water spread through the pores (SoilCoupling.H)
     return int(std::ceil(2.0 * h - 1e-9));
 }
 
