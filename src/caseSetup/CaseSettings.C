@@ -70,7 +70,8 @@ Eigen::Vector3d readGravity(const Dictionary& d)
 
 SchemeSettings readSchemes(const Dictionary& d)
 {
-    std::set<std::string> keywords{"kernel", "hByDp", "timeIntegration", "VerletSteps", "dragIntegration"};
+    std::set<std::string> keywords{"kernel",      "hByDp",           "timeIntegration",
+                                   "VerletSteps", "dragIntegration", "particleShifting"};
     keywords.merge(termKeywords<WeaklyCompressibleTerms>()); // densityDiffusion, viscosity, ...
     d.checkKeywords(keywords);
     SchemeSettings s;
@@ -109,6 +110,19 @@ SchemeSettings readSchemes(const Dictionary& d)
             d.fail("VerletSteps", "VerletSteps applies to timeIntegration Verlet only");
         s.verletSteps = d.get<int>("VerletSteps");
         if (s.verletSteps < 1) d.fail("VerletSteps", "VerletSteps must be at least 1 (1: every step an Euler step)");
+    }
+    if (d.found("particleShifting"))
+    {
+        const Dictionary& ps = d.subDict("particleShifting");
+        ps.checkKeywords({"coefficient", "surface", "maxShift"});
+        ShiftingSettings& sh = s.shifting;
+        sh.coefficient = ps.getOrDefault<double>("coefficient", 1.0);
+        sh.surface = ps.getOrDefault<double>("surface", sh.surface);
+        sh.maxShift = ps.getOrDefault<double>("maxShift", sh.maxShift);
+        if (!(sh.coefficient >= 0.0)) ps.fail("coefficient", "the shifting coefficient must not be negative");
+        if (!(sh.maxShift > 0.0 && sh.maxShift <= 0.5)) ps.fail("maxShift", "maxShift must lie in (0, 0.5] (of h)");
+        if (!(sh.surface > 0.0 && sh.surface < 1.0))
+            ps.fail("surface", "surface is a fraction of a full kernel's position divergence: between 0 and 1");
     }
     // Verlet's centred update cannot take the drag explicitly (readCaseSettings), so its default is exact.
     const bool verlet = s.timeScheme == TimeScheme::verlet;
@@ -228,6 +242,11 @@ CaseSettings readCaseSettings(const std::filesystem::path& caseDir)
         schemes.fail("dragIntegration", "timeIntegration Verlet cannot take the soil's drag explicitly: its centred "
                                         "update amplifies a damping term every step; use dragIntegration exact "
                                         "(the default with Verlet) or timeIntegration symplectic");
+    // pore water's smoothing length varies with its water fraction: the shift's surface and
+    // concentration (terms/ParticleShifting.H) are written for one
+    if (s.poreWater && s.schemes.shifting.coefficient > 0.0)
+        schemes.fail("particleShifting", "particleShifting is not available with waterInSoil pore (constant/"
+                                         "porousProperties): the shift assumes one smoothing length for all water");
     return s;
 }
 

@@ -136,7 +136,8 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     // pore water (SoilCoupling.H): rho is the water's partial density; a particle's smoothing
     // length grows with its pore space, at most to that of the least porous zone's
     const bool pore = settings.poreWater && sys.hasSoil();
-    f.use({lagged, sys.hasSoil(), bedded, pore}); // keeps what v0, rho0 and diffusion0 were given above
+    f.use({lagged, sys.hasSoil(), bedded, pore,
+           settings.schemes.shifting.coefficient > 0.0}); // keeps what v0, rho0 and diffusion0 were given above
     if (pore)
     {
         double porosity = 1.0;

@@ -33,13 +33,15 @@ using Deviator = Eigen::Matrix<double, D*(D + 1) / 2 - 1, 1>;
 // not use costs nothing, memory included): `lagged` for the Verlet scheme (VerletIntegrator.H),
 // `soil` for a case with soil (SoilCoupling.H), `anisotropic` for soil of which a zone is bedded
 // (its permeability a tensor; with `soil`), `pore` for water that fills the soil's pores
-// (constant/porousProperties `waterInSoil pore`, soil/SoilCoupling.H; with `soil`).
+// (constant/porousProperties `waterInSoil pore`, soil/SoilCoupling.H; with `soil`), `shifting`
+// for particle shifting (system/sphSchemes `particleShifting`, terms/ParticleShifting.H).
 struct FluidArrayUse
 {
     bool lagged = false;
     bool soil = false;
     bool anisotropic = false;
     bool pore = false;
+    bool shifting = false;
 };
 
 template<int D>
@@ -72,6 +74,11 @@ struct FluidParticles
     // use().pore only: the water's volume fraction of the mixture (1 in free water, the porosity
     // in soil) and each particle's smoothing length (soil/SoilCoupling.H)
     std::vector<double> waterFraction, h;
+    // use().shifting only, from the last evaluation (terms/ParticleShifting.H): the concentration's
+    // gradient, the position divergence and the density's gradient (renormalised)
+    std::vector<VecF<D>> shiftGradC;
+    std::vector<float> shiftDivR;
+    std::vector<VecF<D>> shiftGradRho;
 
     std::size_t size() const { return x.size(); }
     const FluidArrayUse& use() const { return use_; }
@@ -202,6 +209,9 @@ private:
         fn(dragDeviator, Deviator<D>::Zero().eval(), use_.anisotropic);
         fn(waterFraction, 1.0, use_.pore);
         fn(h, 0.0, use_.pore);
+        fn(shiftGradC, VecF<D>::Zero().eval(), use_.shifting);
+        fn(shiftDivR, 0.0f, use_.shifting);
+        fn(shiftGradRho, VecF<D>::Zero().eval(), use_.shifting);
     }
 };
 

@@ -54,11 +54,15 @@ double interpolate(const std::vector<std::vector<double>>& table, double x)
 
 } // namespace
 
-TEST(DamBreak, FrontWallsDensityAndEnergy)
+namespace {
+
+// The checks of the dam break with `schemes` appended to its system/sphSchemes.
+void checkDamBreak(const std::string& name, const std::string& schemes)
 {
     const double dp = 0.05, a = 1.0, H = 2.0, g = 9.81, c0 = 50.0, rho0 = 1000.0;
-    CaseRun c("tutorials/damBreak", "damBreak");
+    CaseRun c("tutorials/damBreak", name);
     c.append("system/blockParticlesDict", "dp 0.05;");
+    if (!schemes.empty()) c.append("system/sphSchemes", schemes);
     ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
     const auto states = writtenStates(c.dir());
     ASSERT_GE(states.size(), 30u);
@@ -107,4 +111,16 @@ TEST(DamBreak, FrontWallsDensityAndEnergy)
     const std::string counts = c.lastLogLine("seepSphFoam", "Buffers:");
     EXPECT_NE(counts.find("left the domain 0  into walls 0  kept out of walls "), std::string::npos) << counts;
     EXPECT_LE(std::stol(counts.substr(counts.rfind(' ') + 1)), 8) << counts;
+}
+
+} // namespace
+
+TEST(DamBreak, FrontWallsDensityAndEnergy) { checkDamBreak("damBreak", ""); }
+
+// Particle shifting (terms/ParticleShifting.H) on the violent flow it is most often used for: the
+// same bounds hold (a splash's surface particles do not shift; the shift's largest step, 0.05 h,
+// cannot carry water through a wall by itself).
+TEST(DamBreak, FrontWallsDensityAndEnergyWithParticleShifting)
+{
+    checkDamBreak("damBreakShifting", "particleShifting { coefficient 1; }");
 }

@@ -8,9 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace seep;
 
@@ -88,6 +92,52 @@ TEST(Schemes, VerletChoices)
     EXPECT_NE(errorOf([] { schemes("timeIntegration Verlet;\nVerletSteps 0;\n"); }).find("at least 1"),
               std::string::npos);
     EXPECT_NE(errorOf([] { schemes("timeIntegration verlet;\n"); }).find("Verlet"), std::string::npos);
+}
+
+// particleShifting: off without its entry, its defaults with an empty one, each setting checked
+// and named in the error.
+TEST(Schemes, ParticleShifting)
+{
+    EXPECT_EQ(schemes("").shifting.coefficient, 0.0);
+    const SchemeSettings d = schemes("particleShifting {}\n");
+    EXPECT_EQ(d.shifting.coefficient, 1.0);
+    EXPECT_EQ(d.shifting.surface, 0.75);
+    EXPECT_EQ(d.shifting.maxShift, 0.05);
+    const SchemeSettings s = schemes("particleShifting { coefficient 2; surface 0.8; maxShift 0.1; }\n");
+    EXPECT_EQ(s.shifting.coefficient, 2.0);
+    EXPECT_EQ(s.shifting.surface, 0.8);
+    EXPECT_EQ(s.shifting.maxShift, 0.1);
+    EXPECT_NE(errorOf([] {
+                  schemes("particleShifting { coefficient -1; }\n");
+              }).find("system/sphSchemes:1: keyword 'coefficient'"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { schemes("particleShifting { surface 1.5; }\n"); }).find("between 0 and 1"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { schemes("particleShifting { maxShift 0; }\n"); }).find("maxShift must lie"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { schemes("particleShifting { coeficient 1; }\n"); }).find("coefficient"),
+              std::string::npos); // misspelt: the suggestion names the right one
+}
+
+// Pore water's smoothing length varies with its water fraction, which the shift does not take:
+// the case stops on sphSchemes' entry, naming it and the porousProperties choice.
+TEST(CaseSettings, ParticleShiftingRefusesPoreWater)
+{
+    namespace fs = std::filesystem;
+    const fs::path source = fs::path(SEEPSPH_SOURCE_DIR) / "tutorials/seepage/rectangularDam";
+    const fs::path dir = fs::temp_directory_path() / ("seepShiftingPore" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "system");
+    fs::copy(source / "constant", dir / "constant", fs::copy_options::recursive);
+    fs::copy(source / "system/sphSchemes", dir / "system/sphSchemes");
+    std::ofstream(dir / "system/sphSchemes", std::ios::app) << "\nparticleShifting { coefficient 1; }\n";
+    EXPECT_EQ(readCaseSettings(dir).schemes.shifting.coefficient, 1.0); // superficial water: taken
+    std::ofstream(dir / "constant/porousProperties", std::ios::app) << "\nwaterInSoil pore;\n";
+    const std::string e = errorOf([&] { readCaseSettings(dir); });
+    EXPECT_NE(e.find("system/sphSchemes"), std::string::npos) << e;
+    EXPECT_NE(e.find("'particleShifting'"), std::string::npos) << e;
+    EXPECT_NE(e.find("waterInSoil pore"), std::string::npos) << e;
+    fs::remove_all(dir);
 }
 
 // g's dimensions: OpenFOAM's seven exponents or its older five, as numbers; anything else names them.

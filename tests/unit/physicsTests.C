@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <set>
 
 using namespace seep;
@@ -685,4 +686,115 @@ TEST(OpenBoundary, BufferHoldsTheWatersOwnPressureAtRest)
     // level, fewer than 8 particles in the band): rho0 g, whatever the water shows
     const BufferFront shallow(0.4, 1.05, 0.0);
     EXPECT_LT(shallow.deviationFrom(1.0), 1e-9 * 4e3);
+}
+
+namespace {
+
+// Water 2 m x 1 m on a lattice of dp = 0.05 m over three rows of dummy wall, each particle
+// displaced at random by up to 0.2 dp, its density a hydrostatic-like profile rho0 + a (1 - y),
+// its velocity 1 m/s.
+struct DisorderedBlock
+{
+    System<2> sys;
+    static constexpr double a = 5.0; // kg/m^4: the density's slope
+    DisorderedBlock()
+    {
+        sys.dp = 0.05;
+        sys.h = 0.075;
+        sys.g = Vec<2>(0.0, -9.81);
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> jitter(-0.2 * sys.dp, 0.2 * sys.dp);
+        for (int j = 0; j < 20; ++j)
+            for (int i = 0; i < 40; ++i)
+            {
+                const Vec<2> x((i + 0.5) * sys.dp + jitter(random), (j + 0.5) * sys.dp + jitter(random));
+                const double rho = rho0(x[1]);
+                // moving at 1 m/s: the speed that sets each particle's rate of shifting (its
+                // position is not integrated here)
+                sys.fluid.add(x, Vec<2>(1.0, 0.0), rho, sys.constants.eos.pressure(rho), 1000.0 * sys.dp * sys.dp,
+                              Kind::fluid, sys.nextId++);
+            }
+        for (int j = -3; j < 0; ++j)
+            for (int i = -3; i < 43; ++i)
+            {
+                sys.wall.x.emplace_back((i + 0.5) * sys.dp, (j + 0.5) * sys.dp);
+                sys.wall.v.push_back(Vec<2>::Zero());
+                sys.wall.vNoSlip.push_back(Vec<2>::Zero());
+                sys.wall.rho.push_back(rho0(sys.wall.x.back()[1])); // the profile continued (WallPressure.H)
+                sys.wall.p.push_back(sys.constants.eos.pressure(sys.wall.rho.back()));
+                sys.wall.mass.push_back(1000.0 * sys.dp * sys.dp);
+                sys.wall.id.push_back(sys.nextId++);
+            }
+        sys.fluid.use({false, false, false, false, true});
+        sys.domainMin = Vec<2>(-1, -1);
+        sys.domainMax = Vec<2>(3, 2);
+    }
+    static double rho0(double y) { return 1000.0 + a * (1.0 - y); }
+};
+
+} // namespace
+
+// Shifting takes the disorder out of the water's inside and leaves its free surface where it
+// is: the concentration's gradient of the particles with a full kernel (their disorder) falls by
+// more than 3 in 60 shifts (the shift relaxes it as a diffusion of coefficient A h U; here
+// A h U dt = 0.05 h^2 a shift, well inside the explicit limit), no particle with a truncated
+// kernel moves, no shift exceeds maxShift h, and each particle's density follows it: within 5 %
+// of the density's own change along its path (the gradient's discrete error on this disorder is
+// a few per cent), so that a hydrostatic state stays hydrostatic.
+TEST(ParticleShifting, RelaxesTheDisorderInsideAndKeepsTheSurface)
+{
+    DisorderedBlock b;
+    System<2>& sys = b.sys;
+    const WendlandC6<2> kernel(sys.h);
+    SchemeSettings schemes;
+    schemes.shifting.coefficient = 1.0;
+    const auto forces =
+        FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, sys.constants.eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
+    sys.setUpCellLists(kernel.support());
+    const double dt = 0.05 * sys.h / schemes.shifting.coefficient; // at |v| = 1 m/s
+    const auto disorder = [&] {
+        double sum = 0.0;
+        int n = 0;
+        for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+            if (std::abs(sys.fluid.x[i][0] - 1.0) < 0.7 && sys.fluid.x[i][1] < 0.7) // beyond the surfaces' reach
+            {
+                sum += sys.fluid.shiftGradC[i].cast<double>().squaredNorm();
+                ++n;
+            }
+        EXPECT_GT(n, 300); // the inside: about half of the block
+        return std::sqrt(sum / n) * sys.h;
+    };
+    const std::vector<Vec<2>> start = sys.fluid.x;
+    double before = 0.0;
+    for (int k = 0; k < 60; ++k)
+    {
+        sys.fluidCells.build(sys.fluid.x);
+        forces(sys);
+        if (k == 0) before = disorder();
+        const std::vector<Vec<2>> x = sys.fluid.x;
+        shiftParticles(sys, schemes.shifting, dt, kernel.support());
+        for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+        {
+            const double moved = (sys.fluid.x[i] - x[i]).norm();
+            EXPECT_LE(moved, schemes.shifting.maxShift * sys.h * (1.0 + 1e-12));
+            if (sys.fluid.shiftDivR[i] < schemes.shifting.surface * 2)
+            {
+                EXPECT_EQ(moved, 0.0) << i;
+            }
+        }
+    }
+    sys.fluidCells.build(sys.fluid.x);
+    forces(sys);
+    const double after = disorder();
+    EXPECT_LT(after, before / 3.0) << before << " -> " << after;
+    double largestMove = 0.0;
+    for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+    {
+        const double dy = sys.fluid.x[i][1] - start[i][1];
+        largestMove = std::max(largestMove, (sys.fluid.x[i] - start[i]).norm());
+        EXPECT_NEAR(sys.fluid.rho[i], DisorderedBlock::rho0(sys.fluid.x[i][1]),
+                    0.05 * DisorderedBlock::a * std::abs(dy) + 1e-9)
+            << i;
+    }
+    EXPECT_GT(largestMove, 0.1 * sys.dp); // the particles did move
 }

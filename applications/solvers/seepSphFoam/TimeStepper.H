@@ -2,7 +2,8 @@
 Description
     One step of seepSphFoam's algorithm: the water sorted by cell every sortInterval steps, the
     boundary levels at the current time, the rates, the adaptive time step (shortened to land on
-    the next write time), the update (symplectic: predictor, rates at the half step, corrector;
+    the next write time), particle shifting where sphSchemes asks for it (terms/ParticleShifting.H),
+    the update (symplectic: predictor, rates at the half step, corrector;
     Verlet: one update), isolated droplets back to rest density, the exchange with the inlet and
     outlet buffers; then the case's time and step count move on. The run and the dry run share it.
 \*---------------------------------------------------------------------------*/
@@ -11,6 +12,7 @@ Description
 #include "Droplets.H"
 #include "Exchange.H"
 #include "ParticleOrder.H"
+#include "ParticleShifting.H"
 #include "SolverCase.H"
 #include "SymplecticIntegrator.H"
 #include "TimeStepControl.H"
@@ -23,7 +25,7 @@ class TimeStepper
 public:
     explicit TimeStepper(const SolverCase& c)
         : laminar_(c.settings.schemes.laminarViscosity), exactDrag_(c.settings.schemes.drag == DragIntegration::exact),
-          symplectic_(c.settings.schemes.timeScheme == TimeScheme::symplectic),
+          symplectic_(c.settings.schemes.timeScheme == TimeScheme::symplectic), shifting_(c.settings.schemes.shifting),
           verlet_(c.oldTimeFields ? VerletIntegrator<2>(c.settings.schemes.verletSteps, c.step, c.lastDeltaT)
                                   : VerletIntegrator<2>(c.settings.schemes.verletSteps))
     {}
@@ -53,6 +55,7 @@ public:
         else if (c.time + 1.5 * s.choice.dt > nextWrite)
             s.choice.dt = 0.5 * (nextWrite - c.time); // two even steps instead of a sliver
 
+        shiftParticles(sys, shifting_, s.choice.dt, c.rates->support());
         if (symplectic_)
         {
             SymplecticIntegrator<2>::predict(sys, s.choice.dt, exactDrag_);
@@ -72,6 +75,7 @@ public:
 
 private:
     bool laminar_, exactDrag_, symplectic_;
+    ShiftingSettings shifting_;
 
     // The time step at the state just evaluated; a divergence found there is told with its terms.
     TimeStepChoice chooseTimeStep(const SolverCase& c) const

@@ -31,7 +31,8 @@ Description
 
 Outputs (per fluid particle)
     drhodt, dvdt, isolated (no neighbour at all); with the Verlet scheme (use().lagged) also
-    drhodtWall and drhodtDiffusion, the parts its update treats apart.
+    drhodtWall and drhodtDiffusion, the parts its update treats apart; with particle shifting
+    (use().shifting) the shift's sums (terms/ParticleShifting.H).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -260,6 +261,17 @@ private:
         }
         f.dvdt[a] = (R.dvdt + sys.g).template cast<float>();
         f.isolated[a] = !seen;
+        if (f.use().shifting)
+        {
+            f.shiftGradC[a] = R.gradC.template cast<float>();
+            // the density's gradient renormalised (B^-1: first-order exact in a truncated kernel
+            // too); where B is near singular (a sheet, a droplet) the particle is a surface one,
+            // which does not shift
+            f.shiftDivR[a] = float(R.B.trace());
+            f.shiftGradRho[a] = R.B.determinant() > 0.25
+                                    ? R.B.partialPivLu().solve(R.gradRho).template cast<float>().eval()
+                                    : VecF<D>::Zero().eval();
+        }
     }
 
 public:
@@ -278,6 +290,7 @@ public:
             forEachSet([&](auto s, auto setType) {
                 partOf[i][s] = -1;
                 if (!((T::actsOn & decltype(setType)::type::bit) && t.active())) return;
+                if (T::slot == RateSlot::shifting) return;                          // not a rate
                 if (decltype(setType)::type::thin && sys.thinWalls.empty()) return; // no pile: no part
                 if (T::splitBySet || shared < 0)
                 {
@@ -300,7 +313,7 @@ public:
                 addTerms<Set>(P, all);
                 forEachTerm([&](auto i, const auto& t) {
                     using T = std::decay_t<decltype(t)>;
-                    if constexpr ((T::actsOn & Set::bit) != 0)
+                    if constexpr ((T::actsOn & Set::bit) != 0 && T::slot != RateSlot::shifting)
                     {
                         if (partOf[i][s] < 0) return;
                         Rates<D> R;

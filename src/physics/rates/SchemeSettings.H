@@ -20,6 +20,14 @@ enum class TimeScheme { symplectic, verlet };
 // exact: integrated per particle over each step as a decay (SymplecticIntegrator.H), no limit.
 enum class DragIntegration { explicitEuler, exact };
 
+// Particle shifting (terms/ParticleShifting.H); off with coefficient 0.
+struct ShiftingSettings
+{
+    double coefficient = 0.0; // A of dr = -A h U dt grad C
+    double surface = 0.75;    // div r / D below which a particle is at a free surface and stays
+    double maxShift = 0.05;   // the largest shift of a step, in h
+};
+
 struct SchemeSettings
 {
     KernelType kernel = KernelType::wendlandC6;
@@ -32,6 +40,7 @@ struct SchemeSettings
         TimeScheme::verlet; // docs/accuracy.md: the symplectic scheme's errors at 0.4-0.55 of its CPU
     int verletSteps = 40;   // DualSPHysics' VerletSteps
     DragIntegration drag = DragIntegration::exact; // Verlet takes no other with a soil
+    ShiftingSettings shifting;
     // system/sphSchemes as read, for the pair terms that read entries of their own (terms/Term.H);
     // null where a case is built without one (tests, benchmarks)
     std::shared_ptr<const Dictionary> dictionary;

@@ -42,6 +42,12 @@ struct Rates
     double drhodt = 0.0;
     double diffusion = 0.0; // the density diffusion's part of d rho/dt, kept apart (VerletIntegrator.H)
     Vec<D> dvdt = Vec<D>::Zero();
+    // the particle shifting's sums (terms/ParticleShifting.H), not rates: the water's concentration
+    // gradient sum V_b grad W, sum V_b (rho_b - rho_a) grad W and the kernel's first moment
+    // B = -sum V_b grad W r^T (the identity in a full kernel; its trace the position divergence)
+    Vec<D> gradC = Vec<D>::Zero();
+    Vec<D> gradRho = Vec<D>::Zero();
+    Eigen::Matrix<double, D, D> B = Eigen::Matrix<double, D, D>::Zero();
 };
 
 } // namespace seep

@@ -7,7 +7,8 @@ Description
 
         static constexpr const char* name;      // in the divergence explanation
         static constexpr RateSlot slot;         // the rate it adds to: densityRate, diffusionRate
-                                                // (d rho/dt, kept apart) or acceleration (dv/dt)
+                                                // (d rho/dt, kept apart), acceleration (dv/dt) or
+                                                // shifting (the shift's sums, not a rate)
         static constexpr unsigned actsOn;       // the neighbour sets: water | walls
         static constexpr bool splitBySet;       // explained per set: "name (water)", "name (walls)"
         static constexpr const char* keyword;   // its entry of system/sphSchemes (nullptr: none)
@@ -63,7 +64,7 @@ namespace seep {
 // The neighbour sets a term can act on (bits of Term::actsOn).
 enum NeighbourSetBit : unsigned { water = 1u, walls = 2u };
 
-enum class RateSlot { densityRate, diffusionRate, acceleration };
+enum class RateSlot { densityRate, diffusionRate, acceleration, shifting };
 
 // What a term's make() may read: the schemes of system/sphSchemes and the case's constants.
 struct TermContext

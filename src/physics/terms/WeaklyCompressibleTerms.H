@@ -12,6 +12,7 @@ Description
 #include "Continuity.H"
 #include "DensityDiffusion.H"
 #include "LaminarViscosity.H"
+#include "ParticleShifting.H"
 #include "PressureGradient.H"
 
 #include <tuple>
@@ -19,6 +20,6 @@ Description
 namespace seep {
 
 using WeaklyCompressibleTerms =
-    std::tuple<Continuity, DensityDiffusion, PressureGradient, LaminarViscosity, ArtificialViscosity>;
+    std::tuple<Continuity, DensityDiffusion, PressureGradient, LaminarViscosity, ArtificialViscosity, ParticleShifting>;
 
 } // namespace seep
