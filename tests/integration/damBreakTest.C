@@ -57,13 +57,15 @@ double interpolate(const std::vector<std::vector<double>>& table, double x)
 namespace {
 
 // The checks of the dam break with `schemes` appended to its system/sphSchemes.
-void checkDamBreak(const std::string& name, const std::string& schemes)
+void checkDamBreak(const std::string& name, const std::string& schemes, bool shifting)
 {
     const double dp = 0.05, a = 1.0, H = 2.0, g = 9.81, c0 = 50.0, rho0 = 1000.0;
     CaseRun c("tutorials/damBreak", name);
     c.append("system/blockParticlesDict", "dp 0.05;");
     if (!schemes.empty()) c.append("system/sphSchemes", schemes);
     ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
+    // the solver says whether it shifts (and so that it read the entry)
+    EXPECT_EQ(c.lastLogLine("seepSphFoam", "Particle shifting:").empty(), !shifting);
     const auto states = writtenStates(c.dir());
     ASSERT_GE(states.size(), 30u);
     const auto mm = CaseRun::readTable(fs::path(SEEPSPH_SOURCE_DIR) / "tutorials/damBreak/martinMoyce.dat");
@@ -115,12 +117,12 @@ void checkDamBreak(const std::string& name, const std::string& schemes)
 
 } // namespace
 
-TEST(DamBreak, FrontWallsDensityAndEnergy) { checkDamBreak("damBreak", ""); }
+TEST(DamBreak, FrontWallsDensityAndEnergy) { checkDamBreak("damBreak", "", false); }
 
 // Particle shifting (terms/ParticleShifting.H) on the violent flow it is most often used for: the
-// same bounds hold (a splash's surface particles do not shift; the shift's largest step, 0.05 h,
-// cannot carry water through a wall by itself).
+// same bounds hold (a splash's surface particles do not shift; a shift that would end in a wall is
+// dropped).
 TEST(DamBreak, FrontWallsDensityAndEnergyWithParticleShifting)
 {
-    checkDamBreak("damBreakShifting", "particleShifting { coefficient 1; }");
+    checkDamBreak("damBreakShifting", "particleShifting { coefficient 1; }", true);
 }

@@ -735,12 +735,13 @@ struct DisorderedBlock
 } // namespace
 
 // Shifting takes the disorder out of the water's inside and leaves its free surface where it
-// is: the concentration's gradient of the particles with a full kernel (their disorder) falls by
-// more than 3 in 60 shifts (the shift relaxes it as a diffusion of coefficient A h U; here
-// A h U dt = 0.05 h^2 a shift, well inside the explicit limit), no particle with a truncated
-// kernel moves, no shift exceeds maxShift h, and each particle's density follows it: within 5 %
-// of the density's own change along its path (the gradient's discrete error on this disorder is
-// a few per cent), so that a hydrostatic state stays hydrostatic.
+// is: the concentration's gradient of the particles beyond the surfaces' reach (their disorder)
+// falls by more than 3 in 60 shifts (a diffusion of coefficient A h |v|; here A h |v| dt =
+// 0.05 h^2 a shift, well inside the explicit limit); the surface particles (divergence below
+// 0.75 D, D = 2) do not move and those within their reach move along the surface; no shift
+// exceeds maxShift h; each particle's density follows it, within 5 % of the density's own change
+// along its path (the gradient's discrete error on this disorder is a few per cent), so that a
+// hydrostatic state stays hydrostatic.
 TEST(ParticleShifting, RelaxesTheDisorderInsideAndKeepsTheSurface)
 {
     DisorderedBlock b;
@@ -797,4 +798,16 @@ TEST(ParticleShifting, RelaxesTheDisorderInsideAndKeepsTheSurface)
             << i;
     }
     EXPECT_GT(largestMove, 0.1 * sys.dp); // the particles did move
+    // Under the flat top, within the surface particles' reach (y 0.8-0.9, away from the sides),
+    // the shift is along the surface: the concentration's gradient there is mostly the water's
+    // end, which would push the particles up and the surface with them.
+    double along = 0.0, across = 0.0;
+    for (std::size_t i = 0; i < sys.fluid.size(); ++i)
+        if (std::abs(start[i][0] - 1.0) < 0.7 && start[i][1] > 0.8 && start[i][1] < 0.9)
+        {
+            along += std::abs(sys.fluid.x[i][0] - start[i][0]);
+            across += std::abs(sys.fluid.x[i][1] - start[i][1]);
+        }
+    EXPECT_GT(along, 0.0);
+    EXPECT_LT(across, 0.3 * along) << along << " " << across;
 }

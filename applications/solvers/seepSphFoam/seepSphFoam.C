@@ -105,7 +105,11 @@ int run(const Arguments& args)
 
     std::cout << "Starting from time " << c.startName << " with " << sys.fluid.size() << " water, " << sys.wall.size()
               << " wall and " << sys.soil.size() << " soil particles; h = " << sys.h
-              << " m, c0 = " << sys.constants.eos.c0 << " m/s\n\n";
+              << " m, c0 = " << sys.constants.eos.c0 << " m/s\n";
+    if (const auto& sh = c.settings.schemes.shifting; sh.coefficient > 0.0)
+        std::cout << "Particle shifting: coefficient " << sh.coefficient << ", surface below " << sh.surface
+                  << " of a full kernel's divergence, at most " << sh.maxShift << " h a step\n";
+    std::cout << '\n';
     RunLog log(c.time, controls.endTime, stepper.evaluationsPerStep());
     if (c.step == 0)
     {

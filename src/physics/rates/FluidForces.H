@@ -265,12 +265,12 @@ private:
         {
             f.shiftGradC[a] = R.gradC.template cast<float>();
             // the density's gradient renormalised (B^-1: first-order exact in a truncated kernel
-            // too); where B is near singular (a sheet, a droplet) the particle is a surface one,
-            // which does not shift
-            f.shiftDivR[a] = float(R.B.trace());
-            f.shiftGradRho[a] = R.B.determinant() > 0.25
-                                    ? R.B.partialPivLu().solve(R.gradRho).template cast<float>().eval()
-                                    : VecF<D>::Zero().eval();
+            // too); where B is near singular (a sheet, a droplet: det B below 2^-D, 1 in a full
+            // kernel) the particle counts as a surface one (divergence 0), which does not shift
+            const bool regular = R.B.determinant() > std::pow(0.5, D);
+            f.shiftDivR[a] = regular ? float(R.B.trace()) : 0.0f;
+            f.shiftGradRho[a] =
+                regular ? R.B.partialPivLu().solve(R.gradRho).template cast<float>().eval() : VecF<D>::Zero().eval();
         }
     }
 

@@ -115,9 +115,10 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
                 using T = decltype(terms);
                 if (sys.poreWater())
                 {
-                    // pore water's continuity and pressure gradient (terms/Continuity.H, PressureGradient.H)
-                    using P =
-                        ReplaceTerm<PressureGradient, PorePressureGradient, ReplaceTerm<Continuity, PoreContinuity, T>>;
+                    // pore water's continuity and pressure gradient (terms/Continuity.H, PressureGradient.H);
+                    // no particle shifting (readCaseSettings refuses it with pore water)
+                    using P = WithoutTerm<ParticleShifting, ReplaceTerm<PressureGradient, PorePressureGradient,
+                                                                        ReplaceTerm<Continuity, PoreContinuity, T>>>;
                     return std::make_unique<RateEvaluatorFor<D, K, P, true>>(
                         FluidForces<D, K, P, true>::make(k, context), explicitDrag);
                 }

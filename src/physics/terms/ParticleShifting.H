@@ -17,7 +17,8 @@ Description
        concentration falls because the water ends, not because it is disordered;
      - shifts the particles within their reach only along the surface (the normal the surface
        particles' concentration gradients give there);
-     - limits a shift to `maxShift` h;
+     - limits a shift to `maxShift` h, and drops one that would end in a wall or cross a
+       sheet pile;
      - moves each particle's density with it to first order, rho += dr . B^-1 sum_b V_b
        (rho_b - rho_a) grad_a W_ab (both of the Verlet scheme's levels), so that a hydrostatic
        state stays hydrostatic.
@@ -36,6 +37,7 @@ Usage
 
 #include "System.H"
 #include "Term.H"
+#include "WallContact.H"
 
 #include <Eigen/LU>
 
@@ -91,6 +93,7 @@ void shiftParticles(System<D>& sys, const ShiftingSettings& s, double dt, double
         sys.fluidCells.forEachCandidate(xi, [&](int b) {
             const double r2 = (f.x[b] - xi).squaredNorm();
             if (r2 >= support2) return;
+            if (!sys.thinWalls.empty() && sys.thinWalls.blocks(xi, f.x[b])) return; // behind a sheet pile
             if (band[b] == 0) band[b] = 1;
             normal[b] += (1.0 - std::sqrt(r2 / support2)) * gi;
         });
@@ -109,7 +112,11 @@ void shiftParticles(System<D>& sys, const ShiftingSettings& s, double dt, double
         }
         const double len = dr.norm();
         if (len > cap) dr *= cap / len;
-        f.x[i] += dr;
+        // never into a wall: the walls' checks (WallContact.H, ThinWalls.H) look at the step's
+        // move from x0, which is set after the shift
+        const Vec<D> to = f.x[i] + dr;
+        if (wallCellHolding(sys, to) >= 0 || (!sys.thinWalls.empty() && sys.thinWalls.blocks(f.x[i], to))) continue;
+        f.x[i] = to;
         // the density where the particle now is (to first order), at both of Verlet's levels
         const double drho = dr.dot(f.shiftGradRho[i].template cast<double>());
         f.rho[i] += drho;
