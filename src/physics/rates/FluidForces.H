@@ -270,7 +270,7 @@ private:
             const bool regular = R.B.determinant() > std::pow(0.5, D);
             f.shiftDivR[a] = regular ? float(R.B.trace()) : 0.0f;
             f.shiftGradRho[a] =
-                regular ? R.B.partialPivLu().solve(R.gradRho).template cast<float>().eval() : VecF<D>::Zero().eval();
+                regular ? (R.B.inverse() * R.gradRho).template cast<float>().eval() : VecF<D>::Zero().eval();
         }
     }
 
