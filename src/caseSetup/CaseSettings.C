@@ -123,6 +123,9 @@ SchemeSettings readSchemes(const Dictionary& d)
         if (!(sh.maxShift > 0.0 && sh.maxShift <= 0.5)) ps.fail("maxShift", "maxShift must lie in (0, 0.5] (of h)");
         if (!(sh.surface > 0.0 && sh.surface < 1.0))
             ps.fail("surface", "surface is a fraction of a full kernel's position divergence: between 0 and 1");
+        if (sh.coefficient > 0.0 && s.kernel != KernelType::wendlandC6)
+            d.fail("particleShifting", "particleShifting is available with kernel WendlandC6 only (the kernel it "
+                                       "was measured with, docs/accuracy.md)");
     }
     // Verlet's centred update cannot take the drag explicitly (readCaseSettings), so its default is exact.
     const bool verlet = s.timeScheme == TimeScheme::verlet;

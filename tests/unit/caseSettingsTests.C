@@ -115,6 +115,10 @@ TEST(Schemes, ParticleShifting)
               std::string::npos);
     EXPECT_NE(errorOf([] { schemes("particleShifting { maxShift 0; }\n"); }).find("maxShift must lie"),
               std::string::npos);
+    EXPECT_NE(errorOf([] { schemes("kernel cubicSpline;\nparticleShifting { coefficient 1; }\n"); })
+                  .find("system/sphSchemes:2: keyword 'particleShifting': particleShifting is available with kernel "
+                        "WendlandC6 only"),
+              std::string::npos);
     EXPECT_NE(errorOf([] { schemes("particleShifting { coeficient 1; }\n"); }).find("coefficient"),
               std::string::npos); // misspelt: the suggestion names the right one
 }

@@ -26,6 +26,7 @@ Description
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <variant>
 
 namespace seep {
@@ -122,8 +123,16 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
                     return std::make_unique<RateEvaluatorFor<D, K, P, true>>(
                         FluidForces<D, K, P, true>::make(k, context), explicitDrag);
                 }
-                return std::make_unique<RateEvaluatorFor<D, K, T, false>>(FluidForces<D, K, T, false>::make(k, context),
-                                                                          explicitDrag);
+                if constexpr (std::is_same_v<K, WendlandC6<D>>)
+                    return std::make_unique<RateEvaluatorFor<D, K, T, false>>(
+                        FluidForces<D, K, T, false>::make(k, context), explicitDrag);
+                else // particle shifting with the default kernel only (readCaseSettings): the
+                     // term in every instance made the sanitizer build's compile of this file far longer
+                {
+                    using S = WithoutTerm<ParticleShifting, T>;
+                    return std::make_unique<RateEvaluatorFor<D, K, S, false>>(
+                        FluidForces<D, K, S, false>::make(k, context), explicitDrag);
+                }
             };
             // the laminar viscosity's off branch is not free: compiled out where it is off
             // (docs/architecture.md, "The fused pass and its terms")

@@ -22,7 +22,8 @@ Description
      - moves each particle's density with it to first order, rho += dr . B^-1 sum_b V_b
        (rho_b - rho_a) grad_a W_ab (both of the Verlet scheme's levels), so that a hydrostatic
        state stays hydrostatic.
-    Not with pore water (one smoothing length assumed).
+    Not with pore water (one smoothing length assumed); with the kernel WendlandC6 only (the
+    other kernels' passes are compiled without the term: RateEvaluator.H).
 
 Usage
     system/sphSchemes (off without the entry):
