@@ -18,6 +18,11 @@ endif()
 option(SEEPSPH_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SEEPSPH_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    # the fused pass's flattened visits exceed GCC's variable-tracking limit, which then tracks
+    # them a second time without assignments: do so at once (reports keep their lines)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        add_compile_options(-fno-var-tracking-assignments)
+    endif()
     add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -261,17 +261,20 @@ private:
         }
         f.dvdt[a] = (R.dvdt + sys.g).template cast<float>();
         f.isolated[a] = !seen;
-        if (f.use().shifting)
-        {
-            f.shiftGradC[a] = R.gradC.template cast<float>();
-            // the density's gradient renormalised (B^-1: first-order exact in a truncated kernel
-            // too); where B is near singular (a sheet, a droplet: det B below 2^-D, 1 in a full
-            // kernel) the particle counts as a surface one (divergence 0), which does not shift
-            const bool regular = R.B.determinant() > std::pow(0.5, D);
-            f.shiftDivR[a] = regular ? float(R.B.trace()) : 0.0f;
-            f.shiftGradRho[a] =
-                regular ? (R.B.inverse() * R.gradRho).template cast<float>().eval() : VecF<D>::Zero().eval();
-        }
+        // (compiled only into the passes whose list holds the term: the inverse and determinant
+        // inlined into every pass lengthened the sanitizer build's compile by half)
+        if constexpr (hasTerm<ParticleShifting, Terms>)
+            if (f.use().shifting)
+            {
+                f.shiftGradC[a] = R.gradC.template cast<float>();
+                // the density's gradient renormalised (B^-1: first-order exact in a truncated kernel
+                // too); where B is near singular (a sheet, a droplet: det B below 2^-D, 1 in a full
+                // kernel) the particle counts as a surface one (divergence 0), which does not shift
+                const bool regular = R.B.determinant() > std::pow(0.5, D);
+                f.shiftDivR[a] = regular ? float(R.B.trace()) : 0.0f;
+                f.shiftGradRho[a] =
+                    regular ? (R.B.inverse() * R.gradRho).template cast<float>().eval() : VecF<D>::Zero().eval();
+            }
     }
 
 public:

@@ -27,7 +27,6 @@ Description
 #include <memory>
 #include <string>
 #include <type_traits>
-#include <variant>
 
 namespace seep {
 
@@ -97,53 +96,66 @@ private:
     }
 };
 
+// The evaluator of one kernel: its instances for the laminar viscosity on or off and for pore
+// water or not (compiled in a source of its own per kernel in 2-D: RateEvaluator*.C).
+template<int D, class Kernel>
+std::unique_ptr<RateEvaluator<D>> makeRateEvaluatorWith(const Kernel& k, const TermContext& context, bool pore,
+                                                        bool explicitDrag)
+{
+    const auto make = [&](auto terms) -> std::unique_ptr<RateEvaluator<D>> {
+        using T = decltype(terms);
+        if (pore)
+        {
+            // pore water's continuity and pressure gradient (terms/Continuity.H, PressureGradient.H);
+            // no particle shifting (readCaseSettings refuses it with pore water)
+            using P = WithoutTerm<ParticleShifting, ReplaceTerm<PressureGradient, PorePressureGradient,
+                                                                ReplaceTerm<Continuity, PoreContinuity, T>>>;
+            return std::make_unique<RateEvaluatorFor<D, Kernel, P, true>>(
+                FluidForces<D, Kernel, P, true>::make(k, context), explicitDrag);
+        }
+        if constexpr (std::is_same_v<Kernel, WendlandC6<D>>)
+            return std::make_unique<RateEvaluatorFor<D, Kernel, T, false>>(
+                FluidForces<D, Kernel, T, false>::make(k, context), explicitDrag);
+        else // particle shifting with the default kernel only (readSchemes refuses it with the others)
+        {
+            using S = WithoutTerm<ParticleShifting, T>;
+            return std::make_unique<RateEvaluatorFor<D, Kernel, S, false>>(
+                FluidForces<D, Kernel, S, false>::make(k, context), explicitDrag);
+        }
+    };
+    // the laminar viscosity's off branch is not free: compiled out where it is off
+    // (docs/architecture.md, "The fused pass and its terms")
+    if (context.schemes.laminarViscosity) return make(WeaklyCompressibleTerms{});
+    return make(WithoutTerm<LaminarViscosity, WeaklyCompressibleTerms>{});
+}
+
 template<int D>
 std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, const System<D>& sys)
 {
-    using KernelV = std::variant<WendlandC6<D>, WendlandC2<D>, CubicSpline<D>>;
     const double h = sys.h;
-    KernelV kernel = s.kernel == KernelType::wendlandC6   ? KernelV(WendlandC6<D>(h))
-                     : s.kernel == KernelType::wendlandC2 ? KernelV(WendlandC2<D>(h))
-                                                          : KernelV(CubicSpline<D>(h));
     Vec<3> g = Vec<3>::Zero();
     g.template head<D>() = sys.g;
     const TermContext context{s, h, sys.constants.eos, sys.constants.mu, g};
-    const bool explicitDrag = s.drag == DragIntegration::explicitEuler;
-    return std::visit(
-        [&](auto k) -> std::unique_ptr<RateEvaluator<D>> {
-            using K = decltype(k);
-            const auto make = [&](auto terms) -> std::unique_ptr<RateEvaluator<D>> {
-                using T = decltype(terms);
-                if (sys.poreWater())
-                {
-                    // pore water's continuity and pressure gradient (terms/Continuity.H, PressureGradient.H);
-                    // no particle shifting (readCaseSettings refuses it with pore water)
-                    using P = WithoutTerm<ParticleShifting, ReplaceTerm<PressureGradient, PorePressureGradient,
-                                                                        ReplaceTerm<Continuity, PoreContinuity, T>>>;
-                    return std::make_unique<RateEvaluatorFor<D, K, P, true>>(
-                        FluidForces<D, K, P, true>::make(k, context), explicitDrag);
-                }
-                if constexpr (std::is_same_v<K, WendlandC6<D>>)
-                    return std::make_unique<RateEvaluatorFor<D, K, T, false>>(
-                        FluidForces<D, K, T, false>::make(k, context), explicitDrag);
-                else // particle shifting with the default kernel only (readCaseSettings): the
-                     // term in every instance made the sanitizer build's compile of this file far longer
-                {
-                    using S = WithoutTerm<ParticleShifting, T>;
-                    return std::make_unique<RateEvaluatorFor<D, K, S, false>>(
-                        FluidForces<D, K, S, false>::make(k, context), explicitDrag);
-                }
-            };
-            // the laminar viscosity's off branch is not free: compiled out where it is off
-            // (docs/architecture.md, "The fused pass and its terms")
-            if (s.laminarViscosity) return make(WeaklyCompressibleTerms{});
-            return make(WithoutTerm<LaminarViscosity, WeaklyCompressibleTerms>{});
-        },
-        kernel);
+    const bool explicitDrag = s.drag == DragIntegration::explicitEuler, pore = sys.poreWater();
+    switch (s.kernel)
+    {
+    case KernelType::wendlandC6:
+        return makeRateEvaluatorWith<D>(WendlandC6<D>(h), context, pore, explicitDrag);
+    case KernelType::wendlandC2:
+        return makeRateEvaluatorWith<D>(WendlandC2<D>(h), context, pore, explicitDrag);
+    case KernelType::cubicSpline:
+        break;
+    }
+    return makeRateEvaluatorWith<D>(CubicSpline<D>(h), context, pore, explicitDrag);
 }
 
-// The 2-D evaluators are compiled once, in RateEvaluator.C (the pass's instances take most of a
-// program's build otherwise).
-extern template std::unique_ptr<RateEvaluator<2>> makeRateEvaluator<2>(const SchemeSettings&, const System<2>&);
+// The 2-D evaluators are compiled once, a kernel a source (RateEvaluatorWendlandC6.C, ...: the
+// pass's instances take most of a program's build otherwise, and apart they build in parallel).
+extern template std::unique_ptr<RateEvaluator<2>> makeRateEvaluatorWith<2>(const WendlandC6<2>&, const TermContext&,
+                                                                           bool, bool);
+extern template std::unique_ptr<RateEvaluator<2>> makeRateEvaluatorWith<2>(const WendlandC2<2>&, const TermContext&,
+                                                                           bool, bool);
+extern template std::unique_ptr<RateEvaluator<2>> makeRateEvaluatorWith<2>(const CubicSpline<2>&, const TermContext&,
+                                                                           bool, bool);
 
 } // namespace seep

@@ -76,6 +76,15 @@ struct TermContext
     Vec<3> g;                       // gravity (the first D components used)
 };
 
+// Whether the list of terms Terms (a std::tuple) holds Term.
+template<class Term, class Terms>
+struct HasTermOf;
+template<class Term, class... Ts>
+struct HasTermOf<Term, std::tuple<Ts...>> : std::bool_constant<(std::is_same_v<Term, Ts> || ...)>
+{};
+template<class Term, class Terms>
+inline constexpr bool hasTerm = HasTermOf<Term, Terms>::value;
+
 // The list of terms Terms (a std::tuple) without Term: a pass compiled without it.
 template<class Term, class Terms>
 struct WithoutTermOf;

@@ -1,0 +1,8 @@
+#include "RateEvaluator.H"
+
+namespace seep {
+
+template std::unique_ptr<RateEvaluator<2>> makeRateEvaluatorWith<2>(const CubicSpline<2>&, const TermContext&, bool,
+                                                                    bool);
+
+} // namespace seep
