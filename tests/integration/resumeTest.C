@@ -10,6 +10,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <fstream>
 #include <iterator>
 #include <random>
 #include <thread>
@@ -70,6 +71,20 @@ int runStopped(const CaseRun& c, const char* signal, double delay)
                             std::to_string(delay) + " " + SEEPSPH_BIN_DIR + "/seepSphFoam -case " + c.dir().string() +
                             " > " + (c.dir() / "log.stopped").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs seepSphFoam and sends it SIGNAL as soon as it has written the time directory `time`;
+// returns its exit code (128 + the signal when the signal ended it).
+int runStoppedAfter(const CaseRun& c, const char* signal, const std::string& time)
+{
+    const fs::path script = c.dir() / "stopAfter.sh";
+    std::ofstream(script) << "OMP_NUM_THREADS=1 " << SEEPSPH_BIN_DIR << "/seepSphFoam -case " << c.dir().string()
+                          << " > " << (c.dir() / "log.stopped").string() << " 2>&1 &\npid=$!\nuntil [ -d "
+                          << (c.dir() / time).string()
+                          << " ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done\nkill -" << signal
+                          << " $pid 2>/dev/null\nwait $pid\n";
+    const int status = std::system(("bash " + script.string()).c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -141,7 +156,13 @@ TEST_P(Resume, AfterSigterm)
     const CaseRun a = reference(GetParam());
     CaseRun b = makeCase("resumeSigterm" + GetParam(), GetParam());
     ASSERT_TRUE(b.runs({"seepPotentialFoam", "blockParticles"}));
-    const int code = runStopped(b, "TERM", 0.5 * clockTime(a));
+    // stopped once it has written time 4 (of 12): mid-run on a machine of any speed or load (a
+    // delay of half the reference's clock time came after the end on a loaded machine). Its
+    // directory's name has three digits (4.04 for 4.0406...): the resumed run must take the exact
+    // time from uniform/solverState (it once took the name's whenever the name was more than
+    // 1e-6 off, and went another way)
+    b.append("system/controlDict", "timePrecision 3;");
+    const int code = runStoppedAfter(b, "TERM", "4");
     ASSERT_EQ(code, 128 + 15) << CaseRun::readText(b.dir() / "log.stopped");
     EXPECT_NE(CaseRun::readText(b.dir() / "log.stopped").find("Stopped by SIGTERM at Time = "), std::string::npos);
     b.append("system/controlDict", "startFrom latestTime;");

@@ -84,8 +84,12 @@ SolverCase::SolverCase(const fs::path& dir, Start from) : caseDir(dir)
     oldTimeFields = fs::exists(start / "U_0"); // readParticleTable checks that all three are there
     sys = buildSystem(readParticleTable(start), settings, blocks, start.string());
     time = std::stod(startName);
-    // the exact time, where the state holds it and it rounds to the directory's name
-    if (state.time >= 0.0 && std::abs(state.time - time) <= 1e-6 * std::max(1.0, time)) time = state.time;
+    // the exact time, where the state holds it and it rounds to the directory's name (at the
+    // case's timePrecision, as the directory was named; a relative 1e-6 missed names rounded
+    // at the sixth digit, 4.04062 for 4.0406248, and a resumed run then took other steps)
+    if (state.time >= 0.0 && (timeName(state.time, controls.timePrecision) == startName ||
+                              std::abs(state.time - time) <= 1e-9 * std::max(1.0, time)))
+        time = state.time;
     step = state.step;
     lastDeltaT = state.deltaT;
     if (state.nextId > sys.nextId) sys.nextId = state.nextId;
