@@ -409,3 +409,85 @@ TEST(FunctionObjects, PoreWaterIsInterpolatedWithEachParticlesOwnKernel)
     const auto heights = FreeSurface<2>::surfaceHeights(sys, *rates, {1.5, 2.0, 2.5}, 0.0, 5.0, 0.5);
     for (double y : heights) EXPECT_NEAR(y, top + 0.5 * s, 0.1 * s);
 }
+
+// Probes read the particles' field to first order. Water at rest 1 m deep on the lattice of
+// dp = 0.1 m over three rows of dummy walls, every particle at the hydrostatic pressure
+// rho0 g (1 - y) (the walls' extrapolation continues it below the base) and a velocity linear in
+// x and y: a probe must read both exactly (1e-9 relative: rounding) wherever the water spans
+// the kernel in two directions, 1 dp under the surface, half a dp above the base, in a corner,
+// between lattice points. The Shepard mean reads the centroid of the weights instead: 1 dp under
+// the surface it reads more than 3 % high (computed: +5.4 %), the check that the test tells
+// something. A single row of water (a sheet) is not fitted: the probe reads its Shepard mean.
+TEST(FunctionObjects, ProbesReadALinearFieldExactlyUnderTheSurfaceAndAtWalls)
+{
+    const double dp = 0.1, rho0 = 1000.0, g = 9.81;
+    const auto pressure = [&](const Vec<2>& x) { return rho0 * g * (1.0 - x[1]); };
+    const auto velocity = [](const Vec<2>& x) {
+        return Vec<2>(0.2 + 0.3 * x[0] - 0.1 * x[1], 0.05 * x[0] + 0.4 * x[1]);
+    };
+    const auto tank = [&](int rows) {
+        System<2> sys;
+        sys.dp = dp;
+        sys.h = 1.5 * dp;
+        for (int j = 0; j < rows; ++j)
+            for (int i = 0; i < 20; ++i)
+            {
+                const Vec<2> x((i + 0.5) * dp, 1.0 - (rows - j - 0.5) * dp);
+                sys.fluid.add(x, velocity(x), rho0, pressure(x), rho0 * dp * dp, Kind::fluid, 0);
+            }
+        for (int j = 1; j <= 3; ++j)
+            for (int i = -3; i < 23; ++i)
+            {
+                const Vec<2> x((i + 0.5) * dp, 1.0 - rows * dp - (j - 0.5) * dp);
+                sys.wall.x.push_back(x);
+                sys.wall.v.push_back(velocity(x));
+                sys.wall.p.push_back(pressure(x));
+                sys.wall.rho.push_back(rho0);
+                sys.wall.mass.push_back(rho0 * dp * dp);
+            }
+        sys.domainMin = Vec<2>(-1, -1);
+        sys.domainMax = Vec<2>(3, 2);
+        sys.setUpCellLists(2.0 * sys.h);
+        sys.fluidCells.build(sys.fluid.x);
+        return sys;
+    };
+    System<2> sys = tank(10);
+    const auto rates = makeRateEvaluator(SchemeSettings{}, sys);
+    for (const Vec<2>& x : {Vec<2>(1.0, 0.9), Vec<2>(1.03, 0.93), Vec<2>(0.97, 0.05), Vec<2>(1.0, 0.5),
+                            Vec<2>(0.04, 0.06), Vec<2>(1.96, 0.91)})
+    {
+        const PointSample<2> s = samplePoint(sys, *rates, x);
+        ASSERT_TRUE(s.wet()) << x.transpose();
+        EXPECT_NEAR(s.p, pressure(x), 1e-9 * rho0 * g) << x.transpose();
+        EXPECT_NEAR((s.U - velocity(x)).norm(), 0.0, 1e-9) << x.transpose();
+    }
+    // the Shepard mean 1 dp under the surface, for comparison
+    const Vec<2> under(1.0, 0.9);
+    double sw = 0.0, swp = 0.0;
+    for (std::size_t j = 0; j < sys.fluid.size(); ++j)
+    {
+        const double r = (under - sys.fluid.x[j]).norm();
+        if (r >= rates->support()) continue;
+        sw += sys.fluid.mass[j] / rho0 * rates->W(r);
+        swp += sys.fluid.mass[j] / rho0 * rates->W(r) * sys.fluid.p[j];
+    }
+    EXPECT_GT(swp / sw, 1.03 * pressure(under)) << "the Shepard mean is as good here: the test tells nothing";
+
+    // one row: no plane to fit; without walls (which would span it) the probe reads the mean
+    System<2> sheet = tank(1);
+    sheet.wall = {};
+    sheet.setUpCellLists(2.0 * sheet.h);
+    sheet.fluidCells.build(sheet.fluid.x);
+    const Vec<2> on(1.02, 0.95);
+    const PointSample<2> s = samplePoint(sheet, *rates, on);
+    double w = 0.0, wp = 0.0;
+    for (std::size_t j = 0; j < sheet.fluid.size(); ++j)
+    {
+        const double r = (on - sheet.fluid.x[j]).norm();
+        if (r >= rates->support()) continue;
+        w += rates->W(r) * sheet.fluid.mass[j] / rho0;
+        wp += rates->W(r) * sheet.fluid.mass[j] / rho0 * sheet.fluid.p[j];
+    }
+    ASSERT_TRUE(s.wet());
+    EXPECT_NEAR(s.p, wp / w, 1e-9 * rho0 * g);
+}
