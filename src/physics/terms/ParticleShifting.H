@@ -71,7 +71,8 @@ struct ParticleShifting
 };
 
 // Moves the water particles by their shifts for a step of dt, from the sums of the evaluation
-// just made (its cell list still that of the particles' positions); `support` the kernel's.
+// just made (its cell list, and which water is within reach of a sheet pile, still those of the
+// particles' positions); `support` the kernel's.
 template<int D>
 void shiftParticles(System<D>& sys, const ShiftingSettings& s, double dt, double support)
 {
@@ -91,10 +92,12 @@ void shiftParticles(System<D>& sys, const ShiftingSettings& s, double dt, double
         const Vec<D> gi = f.shiftGradC[i].template cast<double>();
         const Vec<D> xi = f.x[i];
         band[i] = 2;
+        // a pair crosses a pile only within the kernel's reach of it (fluidNear, as the pass)
+        const bool nearPile = !sys.thinWalls.empty() && sys.thinWalls.fluidNear[std::size_t(i)];
         sys.fluidCells.forEachCandidate(xi, [&](int b) {
             const double r2 = (f.x[b] - xi).squaredNorm();
             if (r2 >= support2) return;
-            if (!sys.thinWalls.empty() && sys.thinWalls.blocks(xi, f.x[b])) return; // behind a sheet pile
+            if (nearPile && sys.thinWalls.blocks(xi, f.x[b])) return; // behind a sheet pile
             if (band[b] == 0) band[b] = 1;
             normal[b] += (1.0 - std::sqrt(r2 / support2)) * gi;
         });
@@ -116,7 +119,9 @@ void shiftParticles(System<D>& sys, const ShiftingSettings& s, double dt, double
         // never into a wall: the walls' checks (WallContact.H, ThinWalls.H) look at the step's
         // move from x0, which is set after the shift
         const Vec<D> to = f.x[i] + dr;
-        if (wallCellHolding(sys, to) >= 0 || (!sys.thinWalls.empty() && sys.thinWalls.blocks(f.x[i], to))) continue;
+        if (wallCellHolding(sys, to) >= 0 ||
+            (!sys.thinWalls.empty() && sys.thinWalls.fluidNear[std::size_t(i)] && sys.thinWalls.blocks(f.x[i], to)))
+            continue;
         f.x[i] = to;
         // the density where the particle now is (to first order), at both of Verlet's levels
         const double drho = dr.dot(f.shiftGradRho[i].template cast<double>());
