@@ -69,6 +69,10 @@ struct FluidParticles
     // use().soil only: the soil seen by each water particle (dragLinear: the isotropic part of
     // mu k^-1, mu/k in an isotropic soil)
     std::vector<double> soilShepard, porosity, dragLinear, dragQuadratic;
+    // use().soil only: the drag's deceleration Lambda v of each water particle at the state of the
+    // last evaluation (zero in free water and in the buffers), which the pressure gradient
+    // balances in steady seepage (terms/DensityDiffusion.H)
+    std::vector<VecF<D>> drag;
     // use().anisotropic only: the traceless part of mu k^-1 (zero in isotropic soil)
     std::vector<Deviator<D>> dragDeviator;
     // use().pore only: the water's volume fraction of the mixture (1 in free water, the porosity
@@ -206,6 +210,7 @@ private:
         fn(porosity, 1.0, use_.soil);
         fn(dragLinear, 0.0, use_.soil);
         fn(dragQuadratic, 0.0, use_.soil);
+        fn(drag, VecF<D>::Zero().eval(), use_.soil);
         fn(dragDeviator, Deviator<D>::Zero().eval(), use_.anisotropic);
         fn(waterFraction, 1.0, use_.pore);
         fn(h, 0.0, use_.pore);

@@ -17,7 +17,9 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
     // Discharge from the water balance's counters over t = 2 .. 10 s (steady from about 1 s on).
     // Tolerance 5 %, as for the horizontal soil column (soilColumnTest.C): the inlet loses 2-3 %
     // of its head across its interface, and the volumes come in particles of dp^2 (one particle in
-    // the 8 s window is 0.8 % of it). Measured on 2026-12-15: drain and inflow +3.3 %.
+    // the 8 s window is 0.8 % of it). Measured on 2026-12-15: drain and inflow +3.3 %; on
+    // 2026-12-24 (the density diffusion mended at the soil's faces, the water's masses filling
+    // their cells): drain +2.4 %, inflow -1.3 % (the water in the column fell by 0.011 m2 over the window).
     const auto balance = CaseRun::readTable(c.dir() / "postProcessing/balance/0/waterBalance.dat");
     const auto at = [&](double t, std::size_t column) {
         for (const auto& row : balance)
@@ -40,7 +42,10 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
     // rho g (L + hw) (the inlet's loss across its interface, as above); the straight line through
     // them meets p = 0 within dp/2 of the base (where the drain's face lies between the last row of
     // water in the soil and the drain). Measured on 2026-12-15: -83, -126, -257 Pa (of 441); the
-    // line's zero 0.0007 m below the base.
+    // line's zero 0.0007 m below the base. On 2026-12-24: -109, -90, -81 Pa, the slope within
+    // 1.2 % of rho g hw / L (7 % short before), the zero 0.0247 m above the base: at the last row of
+    // water (dp/2), which, with nothing beyond it, holds the atmosphere's pressure as the top row of
+    // a free surface does.
     const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
     const double ys[] = {0.25, 0.5, 0.75};
     double pm[3];

@@ -52,7 +52,7 @@ double referenceHead(const CaseRun& c, const Point2& x)
 } // namespace
 
 // The homogeneous trapezoidal embankment (tutorials/seepage/trapezoidalEmbankment: 4 m high, 2:1
-// slopes, 2 m crest, reservoir 3.5 m, tail water 0.5 m, Darcy K = 1 m/s) at dp = 0.4 m for 80 s,
+// slopes, 2 m crest, reservoir 3.5 m, tail water 0.5 m, Darcy K = 1 m/s) at dp = 0.3 m for 80 s,
 // against seepPotentialFoam's finite element solution of the same dictionaries (the reference's
 // own output, postProcessing/seepPotentialFoam/, read here: no number typed in).
 // Measured on 2026-12-15, dp = 0.4 / 0.2 m (means over 40-80 s): surface RMS 0.055 / 0.029 m,
@@ -62,11 +62,20 @@ double referenceHead(const CaseRun& c, const Point2& x)
 // (inflow above outflow by 3 %); run to 150 s both settle 4.2-4.8 % low. Re-measured after the
 // walls' soil and the buffers' fixes (2026-12-15, dp = 0.4): surface 0.052 m, head 0.089 m,
 // sections -7.0 to -7.2 %, inflow -5.1 % (docs/accuracy.md).
+// Run at dp = 0.3 since 2026-12-24. Two thirds of the reference's outflow leaves through the
+// seepage face (1.37 m up the downstream slope from the tail water), which SPH carries as a
+// film of water a particle thick in the soil's kernel fringe, its pressure about rho g dp / 2
+// where the face's is atmospheric: a head lost at the exit, first order in dp (the heads near the
+// toe 0.3-0.5 m high at dp = 0.4, the discharge deficit -8.3 / -6.4 / -5.0 % at dp = 0.4 / 0.3 /
+// 0.2 from a dry start, 40-80 s). Until then the inlet buffer's pressure, drifting with the
+// water's own gradient in front of it, had held the reservoir's base 3 % above its level and the
+// discharge 1.3 points higher (docs/stability.md, "The open inlet"); with the buffer at the
+// reservoir's pressure the dp = 0.4 run no longer resolves the exit to the bound below.
 TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
 {
-    const double dp = 0.4, H1 = 3.5, H2 = 0.5;
+    const double dp = 0.3, H1 = 3.5, H2 = 0.5;
     CaseRun c("tutorials/seepage/trapezoidalEmbankment", "embankment");
-    ASSERT_TRUE(runsAt(c, "0.4", "80"));
+    ASSERT_TRUE(runsAt(c, "0.3", "80"));
 
     // The reference: every inflow leaves again (conserved to the solver's tolerance), through
     // the downstream slope above the tail water (its exit point) and into the tail water.
@@ -87,11 +96,12 @@ TEST(Embankment, SeepageThroughSlopesMatchesTheFiniteElementReference)
     EXPECT_LT(CaseRun::mean(e, 5, 40.0, 80.0), 0.5 * dp);
     // Discharge through the sections (x = 8, 10 and across the downstream slope) and the inflow:
     // within 7.5 % of the reference. Not the rectangular dam's 5 %: here the SPH discharge is low by
-    // 4.7-5.6 % at this spacing and 3.4 % at dp = 0.2 (slowly converging; see the header and
+    // 4.7-5.6 % at dp = 0.4 and 3.4 % at dp = 0.2 (slowly converging; see the header and
     // docs/accuracy.md); 7.5 % is that error with a third of it again for the sections' noise.
-    // Since 2026-12-15 it reads -7.0 to -7.2 % (inflow -5.1 %): the soil's completion beside
+    // On 2026-12-15 it read -7.0 to -7.2 % at dp = 0.4 (inflow -5.1 %): the soil's completion beside
     // the base removed a permeable skin (+3 % here) that had hidden part of the deficit, and the
-    // buffers' fix gave back 1 % (docs/accuracy.md, "Trapezoidal embankment").
+    // buffers' fix gave back 1 % (docs/accuracy.md, "Trapezoidal embankment"). At dp = 0.3 on
+    // 2026-12-24: sections -6.3 to -6.5 %, inflow -5.3 %, surface 0.035 m, head 0.081 m.
     const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
     for (std::size_t k = 1; k <= 3; ++k) EXPECT_NEAR(CaseRun::mean(s, k, 40.0, 80.0), q, 0.075 * q) << "section " << k;
     const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");

@@ -49,10 +49,10 @@ TEST(FineSoil, ExactDragAtTheCflStepMatchesExplicit)
     const double qExact = discharge(exact), qExplicit = discharge(explicitDrag);
     EXPECT_NEAR(qExact, qExplicit, 0.005 * qExplicit);
 
-    // Against the analytic Ergun balance (Kozeny-Carman k, q = 1.30e-3 m2/s). Both runs are 3.2 %
-    // low (measured 2026-12-15, Verlet; 6.2 % before the buffers held the water's own pressure at
-    // rest, OpenBoundaryCondition.H: restSlope): what is left of the head lost at the short
-    // column's ends (L/h = 6.7; the 2 m SoilColumn, L/h = 27, is within 1.3 %). Bound 15 %.
+    // Against the analytic Ergun balance (Kozeny-Carman k, q = 1.30e-3 m2/s). The exact run is
+    // 2.8 % low (measured 2026-12-24, Verlet; 3.2 % on 2026-12-15, 6.2 % before that day's buffers):
+    // the head lost at the short column's ends (L/h = 6.7) and the lattice's short kernel gradient
+    // (0.9 %; the 2 m SoilColumn, L/h = 27, is within 1.8 %). Bound 15 %.
     const double k = kozenyCarman(0.5, 2e-4);
     const DragCoefficients drag{1e-3 / k, ergunBeta(k, 0.5)};
     const double expected = 1.0 * balancedDarcySpeed(drag, 1000.0, 1000.0 * 9.81 * 1.0);

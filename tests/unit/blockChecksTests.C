@@ -174,7 +174,7 @@ public:
     {
         b.checkKeywords({"type", "at"});
         const auto x = b.getNumbers("at", 2);
-        build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.waterMass(), 0.0,
+        build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.wallMass(), 0.0,
                   Kind::wall);
     }
 };
@@ -224,8 +224,9 @@ TEST(BlockChecks, OverlappingBuffersAreRefused)
 
 // Pore water (waterInSoil pore, docs/model.md section 1): the walls must cover the kernel of water
 // spread through the pores (the dam's porosity 0.5: h = 1.5 dp / sqrt(0.5), 5 layers), and the
-// water on the soil's lattice holds its place's pore space: mass phi rho0 dp^2 inside the soil, the
-// block's velocity over phi; rho0 dp^2 and the block's velocity in free water.
+// water on the soil's lattice holds its place's pore space: volume m/rho = phi dp^2 inside the
+// soil (rho its hydrostatic density), the block's velocity over phi; dp^2 and the block's velocity
+// in free water.
 TEST(BlockChecks, PoreWaterNeedsWiderWallsAndHoldsThePoreSpace)
 {
     EXPECT_EQ(errorOf([&] { generate(base, 0.5, true); }),
@@ -236,7 +237,7 @@ TEST(BlockChecks, PoreWaterNeedsWiderWallsAndHoldsThePoreSpace)
                                      "    wet  { type fluid; box (-4 0) (5 8); U (0.1 0); }\n"
                                      "    base { type wall; box (-8 0) (8 12); sides (bottom); layers 5; }\n",
                                      0.5, true);
-    const double m0 = 1000.0 * 0.5 * 0.5;
+    const double cell = 0.5 * 0.5;
     const auto eos = readCaseSettings(damCase).constants.eos;
     int inside = 0, outside = 0;
     for (std::size_t i = 0; i < t.size(); ++i)
@@ -245,13 +246,14 @@ TEST(BlockChecks, PoreWaterNeedsWiderWallsAndHoldsThePoreSpace)
         const double x = t.positions[i][0], y = t.positions[i][1];
         if (x > 1.6 && x < 3.4 && y > 1.6) // beyond the soil kernel's reach of the faces: phi_w = 0.5
         {
-            EXPECT_NEAR(t.mass[i], 0.5 * m0, 1e-3 * m0) << x << " " << y;
+            EXPECT_NEAR(t.mass[i] / t.rho[i], 0.5 * cell, 1e-3 * cell) << x << " " << y;
             EXPECT_NEAR(t.U[i][0], 0.2, 1e-3) << x << " " << y;
             ++inside;
         }
         if (x < -1.6)
         {
-            EXPECT_EQ(t.mass[i], m0);
+            EXPECT_DOUBLE_EQ(t.mass[i] / t.rho[i], cell);
+            EXPECT_GT(t.mass[i], 1000.0 * cell); // rho dp^2 under the surface
             EXPECT_EQ(t.U[i][0], 0.1);
             ++outside;
         }

@@ -460,6 +460,58 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
     }
 }
 
+// Steady seepage sees no density diffusion (terms/DensityDiffusion.H): water on a disordered
+// lattice, every particle dragged at the same deceleration Lambda v = (5, 0) m/s^2, its density
+// the steady state's, grad rho = rho0 (g - Lambda v) / c0^2 (the pressure gradient that balances
+// gravity and the drag). Every pair's density difference is then the one subtracted, and the
+// diffusion is zero at every particle to round-off, at the block's edges (truncated kernels)
+// too. With the hydrostatic part alone subtracted (the drag left out, as Fourtakas et al. 2019
+// write it) the edges diffuse the seepage's own gradient: where water enters soil that moves
+// mass out of every particle that crosses the face, by delta h g / (c0 K) of its density (the
+// Darcy dam at dp = 0.5 m: 3.7 %; docs/accuracy.md, "The pressure bias").
+TEST(DensityDiffusion, SteadySeepageSeesNone)
+{
+    System<2> sys;
+    sys.dp = 0.05;
+    sys.h = 0.075;
+    sys.g = Vec<2>(0.0, -9.81);
+    const auto& eos = sys.constants.eos; // c0 = 100 m/s
+    const Vec<2> drag(5.0, 0.0), gradRho = eos.rho0 / (eos.c0 * eos.c0) * (sys.g - drag);
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> jitter(-0.2 * sys.dp, 0.2 * sys.dp);
+    for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 40; ++i)
+        {
+            const Vec<2> x((i + 0.5) * sys.dp + jitter(random), (j + 0.5) * sys.dp + jitter(random));
+            const double rho = eos.rho0 + gradRho.dot(x - Vec<2>(0.0, 1.0));
+            sys.fluid.add(x, Vec<2>(0.1, 0.0), rho, eos.pressure(rho), rho * sys.dp * sys.dp, Kind::fluid,
+                          sys.nextId++);
+        }
+    sys.fluid.use({false, true});
+    sys.domainMin = Vec<2>(-1, -1);
+    sys.domainMax = Vec<2>(3, 2);
+    const WendlandC6<2> kernel(sys.h);
+    const SchemeSettings schemes; // Fourtakas, delta 0.05
+    const auto forces =
+        FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
+    sys.setUpCellLists(kernel.support());
+    sys.fluidCells.build(sys.fluid.x);
+    const auto diffusion = [&](std::size_t a) { return forces.explain(sys, int(a)).find("density diffusion")->drhodt; };
+    const auto largest = [&] {
+        double worst = 0.0;
+        for (std::size_t a = 0; a < sys.fluid.size(); ++a) worst = std::max(worst, std::abs(diffusion(a)));
+        return worst;
+    };
+    for (auto& d : sys.fluid.drag) d = drag.cast<float>();
+    const double seepage = largest();
+    for (auto& d : sys.fluid.drag) d = VecF<2>::Zero();
+    const double hydrostaticOnly = largest();
+    // the drag's part of the gradient diffused at a truncated kernel: delta c0 rho0 |Lambda v| / c0^2
+    // in order of magnitude, 0.05 100 0.5 kg/m^4 = 2.5 kg/(m^3 s)
+    EXPECT_GT(hydrostaticOnly, 0.5);
+    EXPECT_LT(seepage, 1e-6 * hydrostaticOnly) << seepage << " against " << hydrostaticOnly;
+}
+
 // A pair term is one type, here in this file, and the list of terms it joins: the pass adds
 // it on the neighbour sets it names, and explain() reports it under its name.
 namespace {
@@ -645,8 +697,8 @@ struct BufferFront
                 const Vec<2> x((i + 0.5) * 0.1, (j + 0.5) * 0.1);
                 double p = slope * rho0 * g * (depth - x[1]);
                 if (x[1] > depth - support) p += surfaceExcess;
-                sys.fluid.add(x, Vec<2>::Zero(), sys.constants.eos.density(p), p, 10.0,
-                              i < 0 ? Kind::inlet : Kind::fluid, sys.nextId++);
+                const double rho = sys.constants.eos.density(p);
+                sys.fluid.add(x, Vec<2>::Zero(), rho, p, rho * 0.01, i < 0 ? Kind::inlet : Kind::fluid, sys.nextId++);
             }
         sys.fluid.use({false, false});
         sys.domainMin = Vec<2>(-1, -1);
@@ -671,21 +723,34 @@ struct BufferFront
 
 } // namespace
 
-TEST(OpenBoundary, BufferHoldsTheWatersOwnPressureAtRest)
+// The buffer holds the pressure of the reservoir at rest under its level, rho0 g (level - y),
+// whatever the water in front shows: here water whose pressure rises 2 % faster with depth and
+// carries 100 Pa more in its surface's layer. (A buffer that took the water's own gradient in
+// front of its plane drifted with it: the Darcy dam's reservoir settled 4 % steep, its heads 0.4 m
+// high at depth; docs/stability.md, "The open inlet".) To round-off: 1e-9 of the deepest pressure.
+// Refilled rows fill their lattice cells at their pressure (volume m/rho = dp^2, as blockParticles
+// fills them), so that the water they become holds its volume at any depth.
+TEST(OpenBoundary, BufferHoldsTheReservoirsPressureAtRest)
 {
-    // Water whose pressure rises 2 % faster than rho0 g with depth (SPH water at rest: its
-    // discrete gradient falls short of the true one, docs/stability.md, "The open inlet"): the
-    // buffer takes the same slope, to round-off (1e-9 of the deepest pressure, 2e4 Pa), and the
-    // free surface's layer, 100 Pa off the line here, does not pull it.
     const BufferFront steep(2.0, 1.02, 100.0);
-    EXPECT_LT(steep.deviationFrom(1.02), 1e-9 * 2e4);
-    // water at exactly rho0 g: the buffer at exactly rho0 g (level - y), as before
-    const BufferFront exact(2.0, 1.0, 0.0);
+    EXPECT_LT(steep.deviationFrom(1.0), 1e-9 * 2e4);
+    BufferFront exact(2.0, 1.0, 0.0);
     EXPECT_LT(exact.deviationFrom(1.0), 1e-9 * 2e4);
-    // too shallow to measure below the surface's layer (0.4 m: one row below a support from the
-    // level, fewer than 8 particles in the band): rho0 g, whatever the water shows
-    const BufferFront shallow(0.4, 1.05, 0.0);
-    EXPECT_LT(shallow.deviationFrom(1.0), 1e-9 * 4e3);
+
+    // every row moved a spacing into the domain: a new particle at the far end of each
+    auto& f = exact.sys.fluid;
+    const std::size_t before = f.size();
+    for (std::size_t i = 0; i < before; ++i)
+        if (f.kind[i] == Kind::inlet) f.x[i][0] += 0.1;
+    OpenBoundaryCondition<2>(exact.inlet).refill(exact.sys);
+    ASSERT_EQ(f.size(), before + 20); // 20 rows below the level of 2 m
+    for (std::size_t i = before; i < f.size(); ++i)
+    {
+        EXPECT_EQ(f.kind[i], Kind::inlet);
+        EXPECT_NEAR(f.p[i], 1000.0 * 9.81 * (2.0 - f.x[i][1]), 1e-9 * 2e4);
+        EXPECT_NEAR(f.mass[i] / f.rho[i], 0.01, 1e-15); // dp^2
+        EXPECT_GT(f.mass[i], 10.0);                     // rho dp^2 at p > 0
+    }
 }
 
 namespace {

@@ -89,9 +89,13 @@ void RunLog::summary(double time, long steps, const System<2>& sys)
 {
     if (terminal_) std::fprintf(stderr, "\n");
     const auto& k = sys.counters;
-    std::cout << "End of run at Time = " << time << " after " << steps << " steps\n"
-              << "Volume (per unit width) in through inlets " << k.volumeIn << " m2, out through outlets "
+    std::cout << "End of run at Time = " << time << " after " << steps << " steps\n";
+    // the water's masses differ particle by particle (rho dp^2 at its depth): enough digits that
+    // the balance against the particles' volumes closes to round-off (drawdownTest.C)
+    const auto precision = std::cout.precision(10);
+    std::cout << "Volume (per unit width) in through inlets " << k.volumeIn << " m2, out through outlets "
               << (k.drained > 0 ? "and drains " : "") << k.volumeOut << " m2\n";
+    std::cout.precision(precision);
     const double wall = clockTime();
     if (steps_ > 0 && wall > 0.0)
     {

@@ -84,8 +84,11 @@ struct BlockBuild
             if (d.contains(x[0], x[1])) return true;
         return false;
     }
-    // Mass of a water (or wall) particle: rho0 dp^2.
-    double waterMass() const { return settings.constants.eos.rho0 * dp * dp; }
+    // Mass of a dummy wall particle: rho0 dp^2.
+    double wallMass() const { return settings.constants.eos.rho0 * dp * dp; }
+    // Mass of water that fills its lattice cell at density rho: rho dp^2, so that its volume m/rho
+    // is the cell at any depth and the water's kernel sum of volumes is 1 (docs/model.md section 1).
+    double waterMass(double rho) const { return rho * dp * dp; }
 };
 
 // What the blocks of one dictionary tell seepPotentialFoam (CaseSteadyDomain.H): the soil zones,

@@ -81,7 +81,8 @@ void addSteadySeepageWater(const Dictionary& b, const Box2& box, BlockBuild& bui
             const double xl = x - f.x0, yl = y - f.y0;
             if (yl > s.surfaceAt(xl)) continue;
             const double p = eos.rho0 * g * s.pressureHeadAt(xl, yl);
-            build.add({x, y, 0.0}, {s.qxAt(xl, yl), s.qyAt(xl, yl), 0.0}, p, eos.density(p), eos.rho0 * dp * dp, 1.0,
+            const double rho = eos.density(p);
+            build.add({x, y, 0.0}, {s.qxAt(xl, yl), s.qyAt(xl, yl), 0.0}, p, rho, build.waterMass(rho), 1.0,
                       Kind::fluid);
         }
 }
@@ -110,7 +111,8 @@ void addMeshSeepageWater(const Dictionary& b, const Region& region, BlockBuild& 
         if (!(psi > 0.0)) continue; // dry, or outside the soil
         const double p = eos.rho0 * g * psi;
         const Point2 q = s.velocityAt(x);
-        build.add({x[0], x[1], 0.0}, {q[0], q[1], 0.0}, p, eos.density(p), eos.rho0 * dp * dp, 1.0, Kind::fluid);
+        const double rho = eos.density(p);
+        build.add({x[0], x[1], 0.0}, {q[0], q[1], 0.0}, p, rho, build.waterMass(rho), 1.0, Kind::fluid);
         ++filled;
     }
     if (filled == 0)
@@ -153,7 +155,7 @@ public:
             if (build.drained(x)) continue;
             double p, rho;
             hydrostatic(build.settings, level, x[1], p, rho);
-            build.add({x[0], x[1], 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(), 1.0, Kind::fluid);
+            build.add({x[0], x[1], 0.0}, {u0[0], u0[1], 0.0}, p, rho, build.waterMass(rho), 1.0, Kind::fluid);
         }
     }
 };

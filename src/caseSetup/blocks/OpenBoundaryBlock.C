@@ -116,7 +116,7 @@ public:
                 const double y = o.rowHeight(r), x = o.xAt(-(double(k) + 0.5) * dp);
                 double p, rho;
                 hydrostatic(build.settings, o.level, y, p, rho);
-                build.add({x, y, 0.0}, {0.0, 0.0, 0.0}, p, rho, build.waterMass(), 1.0, o.kind);
+                build.add({x, y, 0.0}, {0.0, 0.0, 0.0}, p, rho, build.waterMass(rho), 1.0, o.kind);
             }
     }
 

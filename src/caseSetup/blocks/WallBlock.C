@@ -41,8 +41,8 @@ public:
                                  " layers to fill the kernel support (2h) of the water beside it" +
                                  supportNote(build.settings));
         const auto addWall = [&](const Point2& x) {
-            build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.waterMass(),
-                      0.0, Kind::wall);
+            build.add({x[0], x[1], 0.0}, {0.0, 0.0, 0.0}, 0.0, build.settings.constants.eos.rho0, build.wallMass(), 0.0,
+                      Kind::wall);
         };
         if (!b.found("sides"))
         {

@@ -3,10 +3,9 @@ Description
     Inlet and outlet buffers (docs/model.md section 5): each stands for a reservoir at
     rest whose free surface is at `level`, beyond a plane normal to x. The buffer is a band
     `layers * dp` deep behind the plane, filled up to the level (or a lid `top`). Its particles are
-    not integrated: they carry the pressure of water at rest under the level (the water's own
-    discrete hydrostatics, OpenBoundaryCondition.H: restSlope) and move along x with the water's
-    velocity just in front of the plane (the water decides how much flows, the reservoir holds the
-    level).
+    not integrated: they carry the pressure of water at rest under the level, rho0 g (level - y),
+    and move along x with the water's velocity just in front of the plane (the water decides how
+    much flows, the reservoir holds the level).
     After each step (OpenBoundaryCondition.H), the same rules for inlet and outlet:
      - a buffer particle that crossed the plane into the domain becomes water (counted in);
      - water that crossed the plane into the reservoir joins the buffer (counted out) and moves

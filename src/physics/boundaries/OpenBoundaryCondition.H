@@ -60,18 +60,13 @@ public:
     // The level of a levelTable for the step that starts at `time`.
     void startStep(System<D>&, double time) override { b_.level = b_.levelAt(time); }
 
-    // Buffer particles: the pressure of water at rest under the level held, and the water's
-    // velocity along x at the plane, at the particle's height. Sampling at one place, not at each
-    // particle's mirror point, moves every particle of a row alike, so a row stays a regular
-    // lattice (refill). At the plane rather than further in: the further in, the more head is lost
-    // across the buffers (docs/stability.md, "The open inlet", has the soil columns' figures).
-    // The pressure at rest is the discrete one: p = s rho0 g (level - y), with s the water's own
-    // vertical gradient in front of the plane in units of rho0 g (restSlope). SPH water at rest
-    // holds itself up with a gradient about 2 % steeper than rho0 g (the symmetric pressure
-    // gradient of eq. 15 falls short of the true one on a disordered particle set; docs/model.md
-    // section 5); a buffer at exactly rho0 g (level - y) then meets the water with a pressure jump
-    // that grows with depth, which the flow reads as a head lost at each end (4.6 % of the Darcy
-    // soil column's discharge).
+    // Buffer particles: the pressure of water at rest under the level held, rho0 g (level - y),
+    // and the water's velocity along x at the plane, at the particle's height. Sampling at one
+    // place, not at each particle's mirror point, moves every particle of a row alike, so a row
+    // stays a regular lattice (refill). At the plane rather than further in: the further in, the
+    // more head is lost across the buffers (docs/stability.md, "The open inlet", has the soil
+    // columns' figures). The pressure is imposed, not taken from the water in front: a buffer that
+    // follows the water's own gradient there has no level to return to (docs/stability.md).
     void imposeState(System<D>& sys, const RateEvaluator<D>& kernel) const override
     {
         auto& f = sys.fluid;
@@ -79,7 +74,6 @@ public:
         const double gMag = sys.gravity();
         const long n = long(f.size());
         const OpenBoundary& b = b_;
-        const double slope = restSlope(sys, kernel.support());
 
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i)
@@ -89,38 +83,9 @@ public:
             xs[0] = b.plane;
             f.v[i] = Vec<D>::Zero();
             f.v[i][0] = waterVelocityX(sys, kernel, xs);
-            f.p[i] = slope * eos.rho0 * gMag * std::max(0.0, b.level - f.x[i][1]);
+            f.p[i] = eos.rho0 * gMag * std::max(0.0, b.level - f.x[i][1]);
             f.rho[i] = eos.density(f.p[i]);
         }
-    }
-
-    // The water's own vertical pressure gradient in front of the plane, in units of rho0 g: the
-    // least-squares slope of p against y over the water within a support of the plane and more
-    // than a support below the level (the free surface's layer left out); 1 where too few.
-    double restSlope(const System<D>& sys, double support) const
-    {
-        const auto& f = sys.fluid;
-        const OpenBoundary& b = b_;
-        double n = 0.0, sy = 0.0, sp = 0.0, syy = 0.0, syp = 0.0;
-        const long size = long(f.size());
-#pragma omp parallel for schedule(static) reduction(+ : n, sy, sp, syy, syp)
-        for (long i = 0; i < size; ++i)
-        {
-            if (f.kind[i] != Kind::fluid) continue;
-            const double d = b.intoDomain(f.x[i][0]);
-            if (d < 0.0 || d >= support) continue;
-            const double y = f.x[i][1];
-            if (b.level <= b.top && y > b.level - support) continue; // a free surface's layer
-            n += 1.0;
-            sy += y;
-            sp += f.p[i];
-            syy += y * y;
-            syp += y * f.p[i];
-        }
-        const double var = n * syy - sy * sy;
-        if (n < 8.0 || var <= 0.0) return 1.0;
-        const double s = -(n * syp - sy * sp) / var / (sys.constants.eos.rho0 * sys.gravity());
-        return std::clamp(s, 0.9, 1.1);
     }
 
     // Water that crossed the plane into the reservoir joins the buffer (counted out of the domain),
@@ -194,16 +159,20 @@ public:
         const double tolerance = 1e-9 * b.dp;
         for (int r = 0; r < rows; ++r)
         {
-            const Vec<D> x0 = rearIndex[r] >= 0 ? f.x[rearIndex[r]] : Vec<D>::Zero();
-            const Vec<D> v0 = rearIndex[r] >= 0 ? f.v[rearIndex[r]] : Vec<D>::Zero();
-            const double mass = rearIndex[r] >= 0 ? f.mass[rearIndex[r]] : eos.rho0 * std::pow(b.dp, D);
+            const long k = rearIndex[r];
+            const Vec<D> x0 = k >= 0 ? f.x[k] : Vec<D>::Zero();
+            const Vec<D> v0 = k >= 0 ? f.v[k] : Vec<D>::Zero();
+            // the row's volume per particle, m / rho: dp^D at the pressure blockParticles filled
+            // it at (FluidBlock.C: water fills its lattice cell), kept by the particles added
+            const double volume = k >= 0 ? f.mass[k] / f.rho[k] : std::pow(b.dp, D);
             for (double d = rear[r] - b.dp; d >= -b.depth() - tolerance; d -= b.dp)
             {
                 Vec<D> x = x0;
                 x[0] = b.xAt(d);
                 x[1] = b.rowHeight(r);
                 const double p = eos.rho0 * sys.gravity() * std::max(0.0, b.level - x[1]);
-                f.add(x, v0, eos.density(p), p, mass, b.kind, sys.nextId++);
+                const double rho = eos.density(p);
+                f.add(x, v0, rho, p, volume * rho, b.kind, sys.nextId++);
             }
         }
     }

@@ -133,6 +133,7 @@ private:
         const double rhoa = Pore ? phia * f.rho[a] : f.rho[a], invRhoa = 1.0 / rhoa;
         const double pOverRho2a = f.p[a] * invRhoa * invRhoa;
         const Vec<D> xa = f.x[a], va = f.v[a];
+        const Vec<D> dragA = f.drag.empty() ? Vec<D>::Zero() : Vec<D>(f.drag[a].template cast<double>());
         // the pair's smoothing length over the case's; false where b lies beyond the pair's support
         const auto pairReach = [&](Pair<D> & P, double hb) __attribute__((always_inline))
         {
@@ -195,7 +196,7 @@ private:
                     P.pOverRho2a = pOverRho2aSet;
                     P.phia = phia;
                     P.phib = 1.0;
-                    setUpPair<Pore>(P, kernel, set, b, va);
+                    setUpPair<Pore>(P, kernel, set, b, va, dragA);
                     visit(P, set);
                 });
             afterSet(set);

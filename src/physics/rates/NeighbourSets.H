@@ -38,8 +38,10 @@ namespace seep {
 // P.hRatio h (set by the caller), b's partial density (its water fraction times its own), a
 // wall's mass that of the water it mirrors, and the Darcy velocities' difference.
 template<bool Pore, int D, class Kernel, class Set>
-inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, const Vec<D>& va)
+inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, const Vec<D>& va, const Vec<D>& dragA)
 {
+    if constexpr (Set::bit == water)
+        P.dragab = set.drag ? Vec<D>(dragA + set.drag[b].template cast<double>()) : Vec<D>::Zero();
     if constexpr (Pore)
     {
         P.gradW = kernel.F(std::sqrt(P.r2), kernel.invH / P.hRatio) * P.r;
@@ -76,13 +78,14 @@ struct WaterNeighbours
     const double *mass, *rho, *p;
     const Vec<D>* v;
     const double *phi, *h; // pore water only (null otherwise): water fraction, smoothing length
+    const VecF<D>* drag;   // with soil only (null otherwise): FluidParticles::drag
 
     const ThinWalls<D>& thinWalls;
 
     explicit WaterNeighbours(const System<D>& sys)
         : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
           p(sys.fluid.p.data()), v(sys.fluid.v.data()), phi(sys.fluid.waterFraction.data()), h(sys.fluid.h.data()),
-          thinWalls(sys.thinWalls)
+          drag(sys.fluid.drag.empty() ? nullptr : sys.fluid.drag.data()), thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
     // whether a (within reach of a thin wall) sees b only through one

@@ -58,6 +58,38 @@ inline double poreSmoothingLength(double h, double hMaxOverH, double restVolumeO
 // (mass rho0 dp^D) in the least porous zone, porosity^(-1/D) (2-D).
 inline double poreSmoothingRatio(double leastPorosity) { return 1.0 / std::sqrt(leastPorosity); }
 
+// Drag decay rate lambda_a = S_a (mu/(k rho_a) + beta |v_a|): dv_a/dt = ... - lambda_a v_a
+// (pore water: with the coefficients the water sees, interpolateSoil)
+// (in a bedded soil the isotropic part of the decay tensor, mu/k then the isotropic part m_a).
+template<int D>
+inline double dragRate(const FluidParticles<D>& f, std::size_t i)
+{
+    return f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] + f.dragQuadratic[i] * f.v[i].norm());
+}
+
+// The traceless part of the decay tensor, T_a = S_a Dev_a / rho_a (use().anisotropic only).
+template<int D>
+inline Deviator<D> dragDeviatorRate(const FluidParticles<D>& f, std::size_t i)
+{
+    return (f.soilShepard[i] / f.rho[i]) * f.dragDeviator[i];
+}
+
+// T u for the traceless symmetric T of components t: in 2-D T = (t_xx t_xy; t_xy -t_xx).
+template<int D>
+inline Vec<D> deviatorTimes(const Deviator<D>& t, const Vec<D>& u)
+{
+    static_assert(D == 2, "the bedded soil's drag tensor is written for 2-D");
+    return Vec<D>(t[0] * u[0] + t[1] * u[1], t[1] * u[0] - t[0] * u[1]);
+}
+
+// The drag's deceleration Lambda_a v_a (dv_a/dt = ... - Lambda_a v_a).
+template<int D>
+inline Vec<D> dragDeceleration(const FluidParticles<D>& f, std::size_t i)
+{
+    if (!f.use().anisotropic) return dragRate(f, i) * f.v[i];
+    return dragRate(f, i) * f.v[i] + deviatorTimes(dragDeviatorRate(f, i), f.v[i]);
+}
+
 namespace detail {
 
 // The largest share of a kernel that walls are taken to fill: water is kept out of walls
@@ -124,6 +156,7 @@ void interpolateSoilOver(System<D>& sys, const Kernel& kernel)
     for (long i = 0; i < n; ++i)
     {
         // pore water: buffers too, whose partial density and kernel the water's pairs read
+        if (f.kind[i] != Kind::fluid) f.drag[i] = VecF<D>::Zero();
         if (f.kind[i] != Kind::fluid && !Pore) continue;
         const SoilSample<D> s = sampleSoil<Bedded>(sys, kernel, f.x[i]);
         f.soilShepard[i] = s.shepard;
@@ -140,6 +173,7 @@ void interpolateSoilOver(System<D>& sys, const Kernel& kernel)
         f.dragLinear[i] = phiW * s.linear;
         f.dragQuadratic[i] = phiW * phiW * s.quadratic;
         if constexpr (Bedded) f.dragDeviator[i] = phiW * s.deviator;
+        if (f.kind[i] == Kind::fluid) f.drag[i] = dragDeceleration(f, std::size_t(i)).template cast<float>();
     }
 }
 
@@ -164,38 +198,6 @@ void interpolateSoil(System<D>& sys, const Kernel& kernel)
         bedded ? over(yes{}, yes{}) : over(no{}, yes{});
     else
         bedded ? over(yes{}, no{}) : over(no{}, no{});
-}
-
-// Drag decay rate lambda_a = S_a (mu/(k rho_a) + beta |v_a|): dv_a/dt = ... - lambda_a v_a
-// (pore water: with the coefficients the water sees, interpolateSoil)
-// (in a bedded soil the isotropic part of the decay tensor, mu/k then the isotropic part m_a).
-template<int D>
-inline double dragRate(const FluidParticles<D>& f, std::size_t i)
-{
-    return f.soilShepard[i] * (f.dragLinear[i] / f.rho[i] + f.dragQuadratic[i] * f.v[i].norm());
-}
-
-// The traceless part of the decay tensor, T_a = S_a Dev_a / rho_a (use().anisotropic only).
-template<int D>
-inline Deviator<D> dragDeviatorRate(const FluidParticles<D>& f, std::size_t i)
-{
-    return (f.soilShepard[i] / f.rho[i]) * f.dragDeviator[i];
-}
-
-// T u for the traceless symmetric T of components t: in 2-D T = (t_xx t_xy; t_xy -t_xx).
-template<int D>
-inline Vec<D> deviatorTimes(const Deviator<D>& t, const Vec<D>& u)
-{
-    static_assert(D == 2, "the bedded soil's drag tensor is written for 2-D");
-    return Vec<D>(t[0] * u[0] + t[1] * u[1], t[1] * u[0] - t[0] * u[1]);
-}
-
-// The drag's deceleration Lambda_a v_a (dv_a/dt = ... - Lambda_a v_a).
-template<int D>
-inline Vec<D> dragDeceleration(const FluidParticles<D>& f, std::size_t i)
-{
-    if (!f.use().anisotropic) return dragRate(f, i) * f.v[i];
-    return dragRate(f, i) * f.v[i] + deviatorTimes(dragDeviatorRate(f, i), f.v[i]);
 }
 
 template<int D>

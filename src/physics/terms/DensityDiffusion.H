@@ -12,7 +12,18 @@ Description
         rho^H_ab = rho0 ((1 + rho0 g.(x_a - x_b)/B)^(1/gamma) - 1) = rho0 g.(x_a - x_b) / c0^2 + O(eps^2)
 
     with eps = rho0 |g| 2h / B < 1e-3 for any sensible c0, so the linear form is used (no pow per
-    pair). The two differ only in the coefficient rho0/c0^2 of the hydrostatic part (zero for
+    pair). In soil the water at a steady state is not at rest: its pressure gradient balances
+    gravity and the drag, grad p = rho (g - Lambda v), and that is the part subtracted here,
+
+        rho^H_ab = rho0 (g - ((Lambda v)_a + (Lambda v)_b) / 2).(x_a - x_b) / c0^2
+
+    (FluidParticles::drag; the same as Fourtakas' in free water). With the hydrostatic part alone,
+    the seepage's own density gradient is diffused wherever it changes: across a soil's face, where
+    it jumps by rho0 g i / c0^2, the diffusion takes delta h g / (c0 K) of its density from every
+    particle that enters the soil (3.7 % on the Darcy dam at dp = 0.5 m), the particles then pack
+    closer than their volumes say, and the pressure term turns that into a head lost at the face in
+    proportion to the pressure (0.3-0.4 m at the dam's base: docs/accuracy.md, "The pressure bias").
+    The two forms differ only in the coefficient rho0/c0^2 of the subtracted part (zero for
     MolteniColagrossi). Kept apart from continuity in Rates::diffusion: the Verlet update lags it
     (timeIntegration/VerletIntegrator.H).
 
@@ -54,7 +65,8 @@ struct DensityDiffusion
     template<int D>
     void add(const Pair<D>& P, Rates<D>& R) const
     {
-        const double rhoH = rho0OverC02 * g.template head<D>().dot(P.r); // rho0 g.(x_a - x_b) / c0^2
+        // rho0 (g - ((Lambda v)_a + (Lambda v)_b) / 2).(x_a - x_b) / c0^2
+        const double rhoH = rho0OverC02 * (g.template head<D>() - 0.5 * P.dragab).dot(P.r);
         const double psi = 2.0 * (P.rhoa / P.phia - P.rhob / P.phib - rhoH) / P.r2;
         R.diffusion += deltaHC0 * P.hRatio * P.Vb * psi * P.r.dot(P.gradW);
     }

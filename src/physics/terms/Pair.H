@@ -33,6 +33,9 @@ struct Pair
     // mirrors), and qab = phi_a v_a - phi_b v_b the difference of their Darcy velocities
     double hRatio, phia, phib;
     Vec<D> qab;
+    // Water pairs only (not set for walls): the sum of a's and b's drag decelerations,
+    // (Lambda v)_a + (Lambda v)_b (FluidParticles::drag; zero without soil)
+    Vec<D> dragab;
 };
 
 // What the pair terms add up for particle a. Each term adds to one of the three.
