@@ -41,7 +41,7 @@ template<bool Pore, int D, class Kernel, class Set>
 inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, const Vec<D>& va, const Vec<D>& dragA)
 {
     if constexpr (Set::bit == water)
-        P.dragab = set.drag ? Vec<D>(dragA + set.drag[b].template cast<double>()) : Vec<D>::Zero();
+        P.dragDotR = set.drag ? 0.5 * (dragA + set.drag[b].template cast<double>()).dot(P.r) : 0.0;
     if constexpr (Pore)
     {
         P.gradW = kernel.F(std::sqrt(P.r2), kernel.invH / P.hRatio) * P.r;

@@ -66,7 +66,7 @@ struct DensityDiffusion
     void add(const Pair<D>& P, Rates<D>& R) const
     {
         // rho0 (g - ((Lambda v)_a + (Lambda v)_b) / 2).(x_a - x_b) / c0^2
-        const double rhoH = rho0OverC02 * (g.template head<D>() - 0.5 * P.dragab).dot(P.r);
+        const double rhoH = rho0OverC02 * (g.template head<D>().dot(P.r) - P.dragDotR);
         const double psi = 2.0 * (P.rhoa / P.phia - P.rhob / P.phib - rhoH) / P.r2;
         R.diffusion += deltaHC0 * P.hRatio * P.Vb * psi * P.r.dot(P.gradW);
     }

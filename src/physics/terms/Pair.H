@@ -33,9 +33,9 @@ struct Pair
     // mirrors), and qab = phi_a v_a - phi_b v_b the difference of their Darcy velocities
     double hRatio, phia, phib;
     Vec<D> qab;
-    // Water pairs only (not set for walls): the sum of a's and b's drag decelerations,
-    // (Lambda v)_a + (Lambda v)_b (FluidParticles::drag; zero without soil)
-    Vec<D> dragab;
+    // Water pairs only (not set for walls): the pair's mean drag deceleration along r,
+    // ((Lambda v)_a + (Lambda v)_b) / 2 . r (FluidParticles::drag; zero without soil)
+    double dragDotR;
 };
 
 // What the pair terms add up for particle a. Each term adds to one of the three.
