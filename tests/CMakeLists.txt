@@ -16,3 +16,7 @@ if(benchmark_FOUND)
 else()
     message(STATUS "Google Benchmark not found: tests/benchmarks not built")
 endif()
+# What etc/sanitizerTests builds: the applications, every unit test and the executables of the
+# end-to-end tests it runs (not all of them: a sanitized object takes about ten seconds).
+get_property(seepSanitized GLOBAL PROPERTY SEEPSPH_SANITIZED_TARGETS)
+add_custom_target(sanitizedTests DEPENDS seepSphFoam blockParticles seepPotentialFoam ${seepSanitized})

@@ -2,6 +2,7 @@
 # only (a smoke test that they build and run); docs/performance.md has the measured figures.
 add_executable(stepBenchmarks stepBenchmarks.C)
 target_link_libraries(stepBenchmarks PRIVATE seepPhysics benchmark::benchmark)
+set_property(GLOBAL APPEND PROPERTY SEEPSPH_SANITIZED_TARGETS stepBenchmarks)
 add_test(NAME benchmarkSmoke
          COMMAND stepBenchmarks --benchmark_filter=N:10000/threads:1 --benchmark_min_time=0.001)
 # every benchmark must have run once (Google Benchmark exits 0 when the filter matches nothing)

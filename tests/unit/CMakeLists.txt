@@ -3,6 +3,7 @@ function(seep_unit_test name)
     add_executable(${name} ${name}.C)
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+    set_property(GLOBAL APPEND PROPERTY SEEPSPH_SANITIZED_TARGETS ${name})
 endfunction()
 
 seep_unit_test(dictionaryTests seepDictionary)
