@@ -19,12 +19,13 @@ namespace {
 // blocks put on the lattice holds the pore space there, its mass the water fraction
 // phi_w of its place times that of free water, and its velocity the pore velocity, the blocks'
 // (Darcy) velocity over phi_w. phi_w is the solver's, from the same soil and walls and kernel.
-void fillPores(ParticleTable& t, const CaseSettings& settings, double dp)
+void fillPores(ParticleTable& t, const CaseSettings& settings, double dp, const std::vector<Region>& drains)
 {
     System<2> sys;
     sys.constants = settings.constants;
     sys.dp = dp;
     sys.h = settings.schemes.hOverDp * dp;
+    sys.drainX = drainPoints(drains, dp);
     std::vector<std::size_t> water;
     for (std::size_t i = 0; i < t.size(); ++i)
     {
@@ -144,6 +145,14 @@ std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& s
     return soil;
 }
 
+std::vector<Vec<2>> drainPoints(const std::vector<Region>& drains, double dp)
+{
+    std::vector<Vec<2>> x;
+    for (const Region& r : drains)
+        for (const Point2& p : r.lattice(dp)) x.emplace_back(p[0], p[1]);
+    return x;
+}
+
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings)
 {
     ParticleBlocks pb;
@@ -160,6 +169,7 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
             openDicts.push_back(&b);
         }
         if (auto c = type->condition(name, b, pb.dp, support)) pb.conditions.push_back(c);
+        if (type->material() == BlockMaterial::drain) pb.drains.push_back(readRegion(b, pb.dp, readDomain(d)));
     }
     checkSeparateBuffers(pb.boundaries, openDicts);
     const auto domain = readDomain(d);
@@ -197,7 +207,7 @@ ParticleTable generateParticles(const Dictionary& d, const CaseSettings& setting
     if (!rows.empty()) rows.back().end = t.size();
     readParticleBlocks(d, settings); // the domain and the keywords, once every block has been read
     checkBlockOverlaps(t, rows, build.dp);
-    if (settings.poreWater) fillPores(t, settings, build.dp);
+    if (settings.poreWater) fillPores(t, settings, build.dp, build.drains);
     warnAboutCrest(build.open, build.soilBounds, build.solidWalls, build.openDicts);
     return t;
 }

@@ -40,6 +40,7 @@ struct ParticleBlocks
     std::vector<OpenBoundary> boundaries; // the inlets and outlets (seepPotentialFoam reads them)
     std::vector<std::shared_ptr<BoundaryCondition<2>>> conditions; // of every block that has one
     std::vector<std::array<Point2, 2>> thinWalls;                  // the sheet piles' segments
+    std::vector<Region> drains;                                    // the drains' regions
     bool hasDomain = false;
     Box2 domain;
 };
@@ -54,6 +55,10 @@ struct SoilBlock
 
 // The soil blocks, in file order (seepPotentialFoam's geometry); their zones must exist.
 std::vector<SoilBlock> readSoilBlocks(const Dictionary& d, const CaseSettings& settings);
+
+// The lattice points of the drains' regions (System::drainX: they complete the soil's kernel sum
+// beside a drain, soil/SoilCoupling.H).
+std::vector<Vec<2>> drainPoints(const std::vector<Region>& drains, double dp);
 
 // Reads the dictionary and the open boundaries (the solver needs these).
 ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& settings);

@@ -26,6 +26,7 @@ System<2> buildSystem(ParticleTable&& t, const CaseSettings& settings, const Par
     sys.dp = blocks.dp;
     sys.h = settings.schemes.hOverDp * blocks.dp;
     sys.conditions = blocks.conditions;
+    sys.drainX = drainPoints(blocks.drains, blocks.dp);
 
     // Column by column, each freed once used: the table and the sets never both exist whole.
     const std::size_t n = t.size();

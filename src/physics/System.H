@@ -51,8 +51,12 @@ struct System
     Vec<D> domainMin = Vec<D>::Zero(), domainMax = Vec<D>::Zero();
     bool removeOutsideDomain = false;
 
+    // the drains' lattice points (blocks/DrainBlock.C, volume dp^D each), which complete the
+    // soil's kernel sum beside a drain as the walls do (soil/SoilCoupling.H)
+    std::vector<Vec<D>> drainX;
+
     CellList<D> fluidCells, soilCells;
-    CellList<D, 1> wallCells;
+    CellList<D, 1> wallCells, drainCells;
     std::vector<char> removeFlags; // exchangeAfterStep' work array, kept to allocate once
 
     bool hasSoil() const { return soil.size() > 0; }
@@ -80,6 +84,7 @@ struct System
         };
         fixedGrid(wallCells, wall.x);
         fixedGrid(soilCells, soil.x);
+        fixedGrid(drainCells, drainX);
         if (!thinWalls.empty()) thinWalls.setUp(wall, support);
     }
 };

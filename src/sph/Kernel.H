@@ -39,6 +39,27 @@ struct KernelOf
     double W(double r, double invHp) const { return K::shapeW(r * invHp, alpha * powD<D>(h * invHp)); }
     double F(double r) const { return K::shapeF(r * invH, alphaF); }
     double F(double r, double invHp) const { return K::shapeF(r * invHp, alphaF * powD2<D>(h * invHp)); }
+
+    // The gradient's first moment on the square (cubic) lattice of spacing dp, the sum over its
+    // points b of dp^D (x_b - x_a)_x (grad_a W_ab)_x: 1 for the continuous kernel, 0.9906 for
+    // Wendland C6 at h = 1.5 dp (the lattice sum falls short of the integral).
+    double latticeFirstMoment(double dp) const
+    {
+        const int n = int(std::ceil(support() / dp));
+        double sum = 0.0;
+        for (int i = -n; i <= n; ++i)
+            for (int j = -n; j <= n; ++j)
+                for (int k = (D == 3 ? -n : 0); k <= (D == 3 ? n : 0); ++k)
+                {
+                    const double x = i * dp, r = dp * std::sqrt(double(i * i + j * j + k * k));
+                    if (r > 0.0 && r < support()) sum -= powD<D>(dp) * F(r) * x * x;
+                }
+        return sum;
+    }
+    // Divides the gradient by its first moment on the lattice of spacing dp, so that the SPH
+    // gradient of a linear field is exact on that lattice (a pressure rising at rho0 g holds water
+    // at rest up, a head gradient drives Darcy's discharge in full); the kernel's values stay.
+    void normaliseGradientOnLattice(double dp) { alphaF /= latticeFirstMoment(dp); }
 };
 
 // Wendland C6, paper eq. (10): W = alpha_d (1 - q/2)^8 (1 + 4q + 25/4 q^2 + 4q^3).

@@ -12,14 +12,19 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
 {
     const double K = 0.05, L = 1.0, hw = 0.5, width = 0.5, rho = 1000.0, g = 9.81, dp = 0.05;
     CaseRun c("tests/integration/cases/drainedColumn", "drainedColumn");
+    c.replace("system/controlDict", "endTime         10;", "endTime         20;");
     ASSERT_TRUE(c.runs({"blockParticles", "seepSphFoam"}));
 
-    // Discharge from the water balance's counters over t = 2 .. 10 s (steady from about 1 s on).
+    // Discharge from the water balance's counters over t = 2 .. 20 s (steady from about 1 s on).
     // Tolerance 5 %, as for the horizontal soil column (soilColumnTest.C): the inlet loses 2-3 %
     // of its head across its interface, and the volumes come in particles of dp^2 (one particle in
-    // the 8 s window is 0.8 % of it). Measured on 2026-12-15: drain and inflow +3.3 %; on
-    // 2026-12-24 (the density diffusion mended at the soil's faces, the water's masses filling
-    // their cells): drain +2.4 %, inflow -1.3 % (the water in the column fell by 0.011 m2 over the window).
+    // the window is 0.36 % of it). The water in the pond swings by about three particles
+    // (0.008 m2), which over the 8 s window the test had (2 .. 10 s) moved the inflow by up to
+    // 3 %: measured on 2026-12-24 with the same build, 2 .. 10 s -4.6 % and 10 .. 20 s -2.9 %.
+    // Measured on 2026-12-15 (2 .. 10 s): drain and inflow +3.3 %; on 2026-12-24 (the density
+    // diffusion mended at the soil's faces, the water's masses filling their cells): drain +2.4 %,
+    // inflow -1.3 %; later that day (the drain completing the soil's sum, the kernel gradient
+    // over its lattice moment), 2 .. 20 s: drain +0.5 %, inflow -3.6 %.
     const auto balance = CaseRun::readTable(c.dir() / "postProcessing/balance/0/waterBalance.dat");
     const auto at = [&](double t, std::size_t column) {
         for (const auto& row : balance)
@@ -28,36 +33,39 @@ TEST(Drain, ColumnDrainsAtAtmosphericPressure)
         return 0.0;
     };
     const double expected = K * (L + hw) / L * width;
-    const double inflow = (at(10.0, 2) - at(2.0, 2)) / 8.0, drained = (at(10.0, 3) - at(2.0, 3)) / 8.0;
+    const double inflow = (at(20.0, 2) - at(2.0, 2)) / 18.0, drained = (at(20.0, 3) - at(2.0, 3)) / 18.0;
     EXPECT_NEAR(drained, expected, 0.05 * expected);
     EXPECT_NEAR(inflow, expected, 0.05 * expected);
     EXPECT_LT(std::abs(balance.back()[4]), 1e-9); // every particle that entered the drain counted out
 
     // flowRate's own columns: the inlet's and the drain's discharge, the drain's part of the outflow
     const auto rates = CaseRun::readTable(c.dir() / "postProcessing/flowRate/0/flowRate.dat");
-    EXPECT_NEAR(CaseRun::mean(rates, 4, 2.0, 10.0), drained, 0.05 * expected);
-    EXPECT_NEAR(CaseRun::mean(rates, 2, 2.0, 10.0), CaseRun::mean(rates, 4, 2.0, 10.0), 1e-12);
+    EXPECT_NEAR(CaseRun::mean(rates, 4, 2.0, 20.0), drained, 0.05 * expected);
+    EXPECT_NEAR(CaseRun::mean(rates, 2, 2.0, 20.0), CaseRun::mean(rates, 4, 2.0, 20.0), 1e-12);
 
-    // Pressure at y = 0.25, 0.5, 0.75 m (means over 2 .. 10 s) within 3 % of the total head,
+    // Pressure at y = 0.25, 0.5, 0.75 m (means over 2 .. 20 s) within 3 % of the total head,
     // rho g (L + hw) (the inlet's loss across its interface, as above); the straight line through
     // them meets p = 0 within dp/2 of the base (where the drain's face lies between the last row of
     // water in the soil and the drain). Measured on 2026-12-15: -83, -126, -257 Pa (of 441); the
     // line's zero 0.0007 m below the base. On 2026-12-24: -109, -90, -81 Pa, the slope within
-    // 1.2 % of rho g hw / L (7 % short before), the zero 0.0247 m above the base: at the last row of
-    // water (dp/2), which, with nothing beyond it, holds the atmosphere's pressure as the top row of
-    // a free surface does.
+    // 1.2 % of rho g hw / L (7 % short before), the zero 0.0247 m above the base, at the last row
+    // of water (dp/2): the soil's kernel sum fell across the face and the drag of the fringe beyond
+    // it left with the water the drain took. With the drain completing the soil's sum
+    // (soil/SoilCoupling.H), later that day (2 .. 20 s): +19, +14, +2 Pa, the slope within 0.7 %,
+    // the zero 0.006 m below the base (0.025 m above it at 2 .. 10 s without the completion, the
+    // same build else).
     const auto p = CaseRun::readTable(c.dir() / "postProcessing/probes/0/p");
     const double ys[] = {0.25, 0.5, 0.75};
     double pm[3];
     for (int i = 0; i < 3; ++i)
     {
-        pm[i] = CaseRun::mean(p, std::size_t(i + 1), 2.0, 10.0);
+        pm[i] = CaseRun::mean(p, std::size_t(i + 1), 2.0, 20.0);
         EXPECT_NEAR(pm[i], rho * g * hw * ys[i] / L, 0.03 * rho * g * (L + hw)) << "y = " << ys[i];
     }
     // the total head probes sample, h = y + p/(rho g): (L + hw) y / L, to the same tolerance
     const auto h = CaseRun::readTable(c.dir() / "postProcessing/probes/0/h");
     for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(CaseRun::mean(h, std::size_t(i + 1), 2.0, 10.0), (L + hw) * ys[i] / L, 0.03 * (L + hw))
+        EXPECT_NEAR(CaseRun::mean(h, std::size_t(i + 1), 2.0, 20.0), (L + hw) * ys[i] / L, 0.03 * (L + hw))
             << "y = " << ys[i];
     const double slope = (pm[2] - pm[0]) / (ys[2] - ys[0]);
     const double zero = ys[0] - pm[0] / slope;

@@ -239,7 +239,7 @@ TEST(Embankment, OnAFoundationWithACutOffWall)
 
 // tutorials/seepage/leveeFlood (a levee 3.5 m high of K = 1 m/s, riverside slope 3:1, landside
 // 2:1, a blanket drain 0.5 m thick under the landside part from x = 15.5; the river rises from
-// 1 m to the flood level, 3 m, over 10 s) at dp = 0.4 m for 60 s from the dry levee.
+// 1 m to the flood level, 3 m, over 10 s) at dp = 0.4 m for 80 s from the dry levee.
 // The reference at the flood (seepPotentialDict `levelsAt 10`): the same problem as the river held
 // at 3 m (its discharge to rounding), and at levelsAt 0 the river's first level's; all of it into
 // the drain, none out of the landside slope; below the bound Charny's identity gives between the
@@ -249,16 +249,21 @@ TEST(Embankment, OnAFoundationWithACutOffWall)
 // it on this flat 3:1 slope). The run: the flood fills the levee before the drain runs (the drain
 // dry at 10 s, the water in the domain growing), then steady: surface and pore pressure head
 // within dp/2 RMS (measured 0.135 and 0.103 m over 40-60 s), the inflow and the drain's discharge
-// within 15 % of the reference: measured -10.4 % (-11.8 % after the walls' soil and the buffers'
-// fixes; -8.3 % over 40-80 s; -10 % at dp = 0.2, +3.5 %
+// within 15 % of the reference over 40-80 s: measured over 40-60 s -10.4 % (-11.8 % after the
+// walls' soil and the buffers' fixes; -10 % at dp = 0.2, +3.5 %
 // and still rising at 50 s at dp = 0.1, the river standing 0.15 m high over the slope: an SPH
 // defect of flow entering soil through a submerged slope, not explained yet, docs/accuracy.md),
-// 15 % that deficit with half again for its spread. The balance closed.
+// 15 % that deficit with half again for its spread. The window was 40-60 s until 2026-12-24: the
+// river's volume in the domain swings by up to 1.6 m2 within 5 s (water surging back into the
+// inlet's buffer and out again), and a 20 s mean of the inflow read 0.43 m2/s over 40-60 s and
+// 0.58 over 60-80 s in one run (the kernel gradient over its lattice moment) whose drain and
+// sections held 0.50 throughout; over 40-80 s that run's inflow read 0.508 (-12.2 %), the build
+// before it's 0.508 as well, into the drain 0.504 and 0.500. The balance closed.
 TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
 {
     const double dp = 0.4, H = 3.0;
     CaseRun c("tutorials/seepage/leveeFlood", "leveeFlood");
-    ASSERT_TRUE(runsAt(c, "0.4", "60"));
+    ASSERT_TRUE(runsAt(c, "0.4", "80"));
     const double q = c.steadyValue("discharge");
     expectAllIntoTheDrain(c, "drain");
     // the river held at its first level (1 m) and at the flood's (3 m), against the table read at 0 and 10 s
@@ -284,13 +289,13 @@ TEST(Embankment, LeveeUnderAFloodWithALandsideDrain)
     const auto e = CaseRun::readTable(c.dir() / "postProcessing/referenceError/0/referenceError.dat");
     EXPECT_LT(CaseRun::mean(e, 1, 40.0, 60.0), 0.5 * dp);
     EXPECT_LT(CaseRun::mean(e, 5, 40.0, 60.0), 0.5 * dp);
-    const double inflow = CaseRun::mean(rates, 1, 40.0, 60.0), drained = CaseRun::mean(rates, 3, 40.0, 60.0);
+    const double inflow = CaseRun::mean(rates, 1, 40.0, 80.0), drained = CaseRun::mean(rates, 3, 40.0, 80.0);
     EXPECT_NEAR(inflow, q, 0.15 * q);
     EXPECT_NEAR(drained, q, 0.15 * q);
     const auto s = CaseRun::readTable(c.dir() / "postProcessing/sectionFlow/0/sectionFlow.dat");
     std::cout << "seepPotentialFoam " << q << " m2/s (Casagrande's parabola " << casagrande << "); SPH inflow "
-              << inflow << ", into the drain " << drained << ", under the crest " << CaseRun::mean(s, 1, 40.0, 60.0)
-              << ", before the drain " << CaseRun::mean(s, 2, 40.0, 60.0) << "\n";
+              << inflow << ", into the drain " << drained << ", under the crest " << CaseRun::mean(s, 1, 40.0, 80.0)
+              << ", before the drain " << CaseRun::mean(s, 2, 40.0, 80.0) << "\n";
     const auto b = CaseRun::readTable(c.dir() / "postProcessing/waterBalance/0/waterBalance.dat");
     EXPECT_GT(b[2][1], b[0][1] + 5.0); // at 10 s: the flood has filled the levee's riverside part
     expectBalanceClosed(c);

@@ -30,8 +30,9 @@ double measuredDischarge(const CaseRun& c)
 // = 1.2 % along the column at c0 = 20 m/s), and the sampled section flux fluctuates by about 4 %
 // from one 1 s mean to the next, so by about 2 % over 4 s. (It was 5 % while the head was lost
 // across the soil's faces.) Measured on 2026-12-24 (Verlet): Ergun -1.6 %, Darcy -1.8 %, the
-// kernel's short gradient on the lattice (a head gradient drives 0.9 % less Darcy flow) and the
-// compressibility; on 2026-12-15 -1.3 % and +0.6 % with the buffers holding the water's own
+// kernel's short gradient on the lattice (a head gradient drove 0.9 % less Darcy flow) and the
+// compressibility; later that day, the kernel gradient divided by its lattice moment (Kernel.H):
+// Ergun -1.3 %, Darcy -0.6 %; on 2026-12-15 -1.3 % and +0.6 % with the buffers holding the water's own
 // gradient in front of them, which had covered the head the density diffusion lost at the
 // soil's faces (docs/stability.md, "The open inlet"); 2026-12-14, before the buffers' and the
 // walls' soil fixes: -2.5 % and -4.2 % (sectionFlow from the particles' volumes and velocities;
@@ -122,13 +123,15 @@ void setBedding(const CaseRun& c, const Bedding& b)
 } // namespace
 
 // Tolerances: the discharge's as the isotropic columns' above (measured 2026-12-24: -1.5 % at 0
-// degrees, -1.3 % at 90, -2.2 % at 30; on 2026-12-15 +1.3, +1.4 and -0.1 % with the buffers
+// degrees, -1.3 % at 90, -2.2 % at 30, and with the kernel gradient over its lattice moment
+// -0.8, -1.4 and -0.7 %; on 2026-12-15 +1.3, +1.4 and -0.1 % with the buffers
 // that followed the water's own gradient, before them -3.7, -2.4 and -1.2 %). The transverse head difference between y
 // = 0.2 and 0.8 at x = 1.5, s i 0.6 m = 0.111 m at 30 degrees, is taken against the 0 degrees run's: the probes' total
 // head y + p/(rho0 g) falls by 0.042 m over those 0.6 m in the column's uniform flow whatever the bedding (0.018 m of
 // it the water's compressibility: the weight is rho g, rho/rho0 - 1 = 3 % at c0 = 20 m/s), the same at 0 and 90 degrees
 // to 0.002 m. 10 % of 0.111 m is allowed for what is left: the density diffusion's flux across the conduit (4 % low at
-// this delta, sphSchemes) and the 4 s mean's scatter (1 %); measured -2.0 % on 2026-12-24 (0.1091 m; -0.4 % on
+// this delta, sphSchemes) and the 4 s mean's scatter (1 %); measured -2.0 % on 2026-12-24 (0.1091 m, -1.6 % with the
+// lattice moment: 0.1095 m; -0.4 % on
 // 2026-12-15, -4.3 % before the buffers of that day).
 TEST(SoilColumn, BeddedDarcyDischargeIsTheConfinedColumns)
 {

@@ -2,6 +2,8 @@
 // finite differences), compact support, in 2-D and 3-D.
 #include "Kernel.H"
 
+#include <Eigen/Dense>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,4 +135,43 @@ TEST(Kernel, LatticeSumIsCloseToOne)
     for (int i = -5; i <= 5; ++i)
         for (int j = -5; j <= 5; ++j) s += dp * dp * k.W(dp * std::hypot(i, j));
     EXPECT_NEAR(s, 1.0, 5e-3);
+}
+
+// The gradient's first moment on the square lattice: 0.9906 for Wendland C6 at h = 1.5 dp (the
+// figure docs/accuracy.md quotes; the lattice sum falls short of the continuous kernel's 1, so
+// that SPH water at rest needs a 0.9 % steeper pressure and a head gradient drives 0.9 % less
+// Darcy flow), closer to 1 the wider the kernel; normalised, the SPH gradient of a linear field,
+// sum_b dp^2 (f_b - f_a) grad_a W_ab, is exact on the lattice (to round-off) in 2-D and 3-D.
+TEST(Kernel, GradientNormalisedOnTheLatticeIsExactForLinearFields)
+{
+    const double dp = 0.1;
+    EXPECT_NEAR(WendlandC6<2>(1.5 * dp).latticeFirstMoment(dp), 0.9906, 5e-5);
+    EXPECT_LT(WendlandC6<2>(1.3 * dp).latticeFirstMoment(dp), WendlandC6<2>(1.5 * dp).latticeFirstMoment(dp));
+    EXPECT_NEAR(WendlandC6<2>(2.0 * dp).latticeFirstMoment(dp), 1.0, 2e-3);
+    const auto linearGradient = [&](const auto& k, int D) {
+        const Eigen::Vector3d G(0.3, -9810.0, 2.0); // a pressure-like slope
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        const int n = int(std::ceil(k.support() / dp));
+        for (int i = -n; i <= n; ++i)
+            for (int j = -n; j <= n; ++j)
+                for (int l = (D == 3 ? -n : 0); l <= (D == 3 ? n : 0); ++l)
+                {
+                    const Eigen::Vector3d rab = -dp * Eigen::Vector3d(i, j, l); // x_a - x_b, a at the origin
+                    const double r = rab.norm();
+                    if (r == 0.0 || r >= k.support()) continue;
+                    sum += std::pow(dp, D) * G.dot(-rab) * k.F(r) * rab;
+                }
+        Eigen::Vector3d g = G;
+        if (D == 2) g[2] = 0.0;
+        return (sum - g).norm() / g.norm();
+    };
+    WendlandC6<2> k2(1.5 * dp);
+    WendlandC6<3> k3(1.5 * dp);
+    EXPECT_GT(linearGradient(k2, 2), 5e-3); // 0.94 % short before
+    k2.normaliseGradientOnLattice(dp);
+    k3.normaliseGradientOnLattice(dp);
+    EXPECT_NEAR(k2.latticeFirstMoment(dp), 1.0, 1e-12);
+    EXPECT_LT(linearGradient(k2, 2), 1e-12);
+    EXPECT_LT(linearGradient(k3, 3), 1e-12);
+    EXPECT_EQ(k2.W(0.05), WendlandC6<2>(1.5 * dp).W(0.05)); // the values stay
 }

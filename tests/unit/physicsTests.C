@@ -175,9 +175,9 @@ TEST(SoilCoupling, PorosityAndShepardInsideAndOutside)
 namespace {
 
 // Soil filling x in [-2, soilRight], y in [0, 2] (lattice points at the cells' centres, dp = 0.1)
-// on a wall filling y in [-0.3, 0] (three layers, the support at h = 1.5 dp), with one water
-// particle at `xf`.
-System<2> soilOnABase(const Vec<2>& xf, double soilRight)
+// on a wall filling y in [-0.3, 0] (three layers, the support at h = 1.5 dp), or on a drain's
+// lattice there (System::drainX), with one water particle at `xf`.
+System<2> soilOnABase(const Vec<2>& xf, double soilRight, bool drain = false)
 {
     System<2> sys;
     sys.dp = 0.1;
@@ -187,10 +187,13 @@ System<2> soilOnABase(const Vec<2>& xf, double soilRight)
     {
         const double x = (i + 0.5) * 0.1;
         for (int k = 0; k < 3; ++k)
-        {
-            sys.wall.x.push_back(Vec<2>(x, -(k + 0.5) * 0.1));
-            sys.wall.mass.push_back(1000.0 * 0.01);
-        }
+            if (drain)
+                sys.drainX.push_back(Vec<2>(x, -(k + 0.5) * 0.1));
+            else
+            {
+                sys.wall.x.push_back(Vec<2>(x, -(k + 0.5) * 0.1));
+                sys.wall.mass.push_back(1000.0 * 0.01);
+            }
         if (x > soilRight) continue;
         for (int j = 0; j < 20; ++j)
         {
@@ -211,10 +214,10 @@ System<2> soilOnABase(const Vec<2>& xf, double soilRight)
     return sys;
 }
 
-double soilShepardAt(const Vec<2>& xf, double soilRight)
+double soilShepardAt(const Vec<2>& xf, double soilRight, bool drain = false)
 {
     const WendlandC6<2> k(0.15);
-    auto sys = soilOnABase(xf, soilRight);
+    auto sys = soilOnABase(xf, soilRight, drain);
     interpolateSoil(sys, k);
     return sys.fluid.soilShepard[0];
 }
@@ -241,6 +244,24 @@ TEST(SoilCoupling, TheWallCompletesTheSoilBesideIt)
     for (const double y : {0.05, 0.15}) EXPECT_NEAR(soilShepardAt(Vec<2>(0.0, y), 0.0), faceAbove, 0.01) << "y " << y;
     for (const double x : {-0.1, 0.1})
         EXPECT_NEAR(soilShepardAt(Vec<2>(x, 0.05), 0.0), soilShepardAt(Vec<2>(x, 1.0), 0.0), 0.015) << "x " << x;
+}
+
+TEST(SoilCoupling, ADrainCompletesTheSoilOnItsFace)
+{
+    // Soil on a drain: each row of water from the first (dp/2 above the drain's face) up sees a
+    // full soil, as on a wall (the test above; the same tolerance), so that water seeping into
+    // the drain meets the soil's whole drag up to the face. Without the drain's share the first
+    // row read 0.82 and the second 0.997, and the fringe's drag below the face left with the
+    // water the drain takes (a drained column then drained 2.4 % too much, its pressure's zero
+    // half a spacing above the face: tests/integration/drainTest.C).
+    const double deep = soilShepardAt(Vec<2>(-1.0, 1.0), 2.0, true);
+    for (const double y : {0.05, 0.15, 0.25})
+    {
+        EXPECT_NEAR(soilShepardAt(Vec<2>(-1.0, y), 2.0, true), deep, 6e-3) << "y " << y;
+        EXPECT_NEAR(soilShepardAt(Vec<2>(-1.0, y), 2.0, true), soilShepardAt(Vec<2>(-1.0, y), 2.0), 1e-12) << "y " << y;
+    }
+    // free water over the drain beyond the soil's reach: none
+    EXPECT_EQ(soilShepardAt(Vec<2>(1.0, 0.05), 0.0, true), 0.0);
 }
 
 TEST(SoilCoupling, DragAccelerationIsTheCorrectedEquation15)

@@ -4,7 +4,9 @@ Description
     pumped excavation floor): a box or polygon (blocks/Region.H) that holds no particles. It takes
     its space from the soil and water blocks (their lattice points inside it are not filled), so
     a drain may be drawn over a dam. Water reaching it meets no soil and no water: it is at
-    atmospheric pressure there, as at a seepage face. Water that enters it leaves the domain
+    atmospheric pressure there, as at a seepage face. Its lattice points complete the soil's
+    kernel sum beside it as walls do (System::drainX, soil/SoilCoupling.H), so that the soil's
+    drag reaches the drain's face. Water that enters it leaves the domain
     after the step, counted as outflow (the log's totals, waterBalance) and as this drain's own
     discharge (flowRate).
 

@@ -137,16 +137,21 @@ std::unique_ptr<RateEvaluator<D>> makeRateEvaluator(const SchemeSettings& s, con
     g.template head<D>() = sys.g;
     const TermContext context{s, h, sys.constants.eos, sys.constants.mu, g};
     const bool explicitDrag = s.drag == DragIntegration::explicitEuler, pore = sys.poreWater();
+    // the kernel's gradient normalised on the particles' lattice (Kernel.H), at dp = h / hOverDp
+    const auto make = [&](auto kernel) {
+        kernel.normaliseGradientOnLattice(h / s.hOverDp);
+        return makeRateEvaluatorWith<D>(kernel, context, pore, explicitDrag);
+    };
     switch (s.kernel)
     {
     case KernelType::wendlandC6:
-        return makeRateEvaluatorWith<D>(WendlandC6<D>(h), context, pore, explicitDrag);
+        return make(WendlandC6<D>(h));
     case KernelType::wendlandC2:
-        return makeRateEvaluatorWith<D>(WendlandC2<D>(h), context, pore, explicitDrag);
+        return make(WendlandC2<D>(h));
     case KernelType::cubicSpline:
         break;
     }
-    return makeRateEvaluatorWith<D>(CubicSpline<D>(h), context, pore, explicitDrag);
+    return make(CubicSpline<D>(h));
 }
 
 // The 2-D evaluators are compiled once, a kernel a source (RateEvaluatorWendlandC6.C, ...: the

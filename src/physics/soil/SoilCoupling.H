@@ -13,7 +13,12 @@ Description
     Wendland C6 at h = 1.5 dp, and flow along the wall in a spurious skin of 18 % less drag. The
     wall's share is taken as standing for the soil the water sees beside it; in free water (no
     soil in reach) nothing changes, and where a soil's face meets a wall the completed sum falls
-    across the face as it does away from the wall. The porosity and coefficients are averages
+    across the face as it does away from the wall. A drain (blocks/DrainBlock.C, System::drainX)
+    completes it the same way: the soil reaches the drain's face, and the water leaving it there
+    has met its full drag up to the face. Uncompleted, the sum fell across the face, and the drag
+    of the fringe outside it was lost with the water the drain takes: the soil's resistance short
+    by about a third of a spacing (a 1 m column on a drain at dp 0.05 m drained 2.4 % too much,
+    its pressure flat over the last rows). The porosity and coefficients are averages
     over the soil and need no completion. A sheet pile (walls/ThinWalls.H) hides no soil.
 
     A bedded soil (DragLaw.H: beddedLinearDrag) has the linear coefficient mu k^-1 = m I + T, T
@@ -137,6 +142,15 @@ SoilSample<D> sampleSoil(const System<D>& sys, const Kernel& kernel, const Vec<D
         if (r2 < support2) wallShare += sys.wall.mass[j] * kernel.W(std::sqrt(r2));
     });
     wallShare /= sys.constants.eos.rho0; // a wall particle's volume: its mass of water at rho0
+    if (!sys.drainX.empty())
+    {
+        double drainShare = 0.0;
+        sys.drainCells.forEachCandidate(x, [&](int j) {
+            const double r2 = (x - sys.drainX[std::size_t(j)]).squaredNorm();
+            if (r2 < support2) drainShare += kernel.W(std::sqrt(r2));
+        });
+        wallShare += drainShare * std::pow(sys.dp, D);
+    }
     out.shepard = S / (1.0 - std::min(wallShare, maxWallShare));
     out.porosity = sumPhi / S;
     out.linear = sumLin / S;
