@@ -169,7 +169,6 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
             openDicts.push_back(&b);
         }
         if (auto c = type->condition(name, b, pb.dp, support)) pb.conditions.push_back(c);
-        if (type->material() == BlockMaterial::drain) pb.drains.push_back(readRegion(b, pb.dp, readDomain(d)));
     }
     checkSeparateBuffers(pb.boundaries, openDicts);
     const auto domain = readDomain(d);
@@ -179,7 +178,11 @@ ParticleBlocks readParticleBlocks(const Dictionary& d, const CaseSettings& setti
         pb.domain = *domain;
     }
     for (const auto& [name, b] : blockList)
-        for (const auto& s : makeBlockType(b)->thinWalls(b, pb.dp, domain)) pb.thinWalls.push_back(s);
+    {
+        const auto type = makeBlockType(b);
+        for (const auto& s : type->thinWalls(b, pb.dp, domain)) pb.thinWalls.push_back(s);
+        if (type->material() == BlockMaterial::drain) pb.drains.push_back(readRegion(b, pb.dp, domain));
+    }
     // last: a parameter left unused by an error in a block (`box` broken, `$damHeight` unread) is
     // reported after that error
     d.checkKeywords({"dp", "blocks", "domain"});

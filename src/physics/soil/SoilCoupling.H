@@ -134,23 +134,22 @@ SoilSample<D> sampleSoil(const System<D>& sys, const Kernel& kernel, const Vec<D
     });
     SoilSample<D> out;
     if (!(S > 0.0)) return out;
-    // the walls' share of the kernel, completed by the soil that the water beside them sees:
-    // S / (1 - sum_w V_w W_aw) (the description above)
-    double wallShare = 0.0;
-    sys.wallCells.forEachCandidate(x, [&](int j) {
-        const double r2 = (x - sys.wall.x[j]).squaredNorm();
-        if (r2 < support2) wallShare += sys.wall.mass[j] * kernel.W(std::sqrt(r2));
-    });
-    wallShare /= sys.constants.eos.rho0; // a wall particle's volume: its mass of water at rho0
-    if (!sys.drainX.empty())
-    {
-        double drainShare = 0.0;
-        sys.drainCells.forEachCandidate(x, [&](int j) {
-            const double r2 = (x - sys.drainX[std::size_t(j)]).squaredNorm();
-            if (r2 < support2) drainShare += kernel.W(std::sqrt(r2));
+    // the walls' and drains' share of the kernel, completed by the soil that the water beside
+    // them sees: S / (1 - sum_w V_w W_aw) (the description above); sum_j c_j W_aj over fixed points
+    const auto kernelSum = [&](const auto& cells, const std::vector<Vec<D>>& points, auto c) {
+        double sum = 0.0;
+        cells.forEachCandidate(x, [&](int j) {
+            const double r2 = (x - points[std::size_t(j)]).squaredNorm();
+            if (r2 < support2) sum += c(std::size_t(j)) * kernel.W(std::sqrt(r2));
         });
-        wallShare += drainShare * std::pow(sys.dp, D);
-    }
+        return sum;
+    };
+    // a wall particle's volume: its mass of water at rho0
+    double wallShare =
+        kernelSum(sys.wallCells, sys.wall.x, [&](std::size_t j) { return sys.wall.mass[j]; }) / sys.constants.eos.rho0;
+    // a drain's lattice point: dp^D
+    if (!sys.drainX.empty())
+        wallShare += kernelSum(sys.drainCells, sys.drainX, [](std::size_t) { return 1.0; }) * std::pow(sys.dp, D);
     out.shepard = S / (1.0 - std::min(wallShare, maxWallShare));
     out.porosity = sumPhi / S;
     out.linear = sumLin / S;
