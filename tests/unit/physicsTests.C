@@ -252,7 +252,7 @@ TEST(SoilCoupling, ADrainCompletesTheSoilOnItsFace)
     // full soil, as on a wall (the test above; the same tolerance), so that water seeping into
     // the drain meets the soil's whole drag up to the face. Without the drain's share the first
     // row read 0.82 and the second 0.997, and the fringe's drag below the face left with the
-    // water the drain takes (a drained column then drained 2.4 % too much, its pressure's zero
+    // water the drain takes (a drained column's pressure then flat over its last rows, its zero
     // half a spacing above the face: tests/integration/drainTest.C).
     const double deep = soilShepardAt(Vec<2>(-1.0, 1.0), 2.0, true);
     for (const double y : {0.05, 0.15, 0.25})

@@ -17,8 +17,9 @@ Description
     completes it the same way: the soil reaches the drain's face, and the water leaving it there
     has met its full drag up to the face. Uncompleted, the sum fell across the face, and the drag
     of the fringe outside it was lost with the water the drain takes: the soil's resistance short
-    by about a third of a spacing (a 1 m column on a drain at dp 0.05 m drained 2.4 % too much,
-    its pressure flat over the last rows). The porosity and coefficients are averages
+    by the kernel's mean reach past a face, 0.25 dp for Wendland C6 at h = 1.5 dp (a 1 m column on
+    a drain at dp 0.05 m: its pressure flat over the last rows, the pressure line's zero 0.025 m
+    above the face; tests/integration/drainTest.C). The porosity and coefficients are averages
     over the soil and need no completion. A sheet pile (walls/ThinWalls.H) hides no soil.
 
     A bedded soil (DragLaw.H: beddedLinearDrag) has the linear coefficient mu k^-1 = m I + T, T
