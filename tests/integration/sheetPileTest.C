@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -185,7 +186,7 @@ TEST(SheetPile, CofferdamTutorial)
     CaseRun c("tutorials/seepage/sheetPileCofferdam", "sheetPileCofferdam");
     c.append("system/controlDict", "endTime 8;\nwriteInterval 8;");
     c.replace("system/controlDict", "        writeInterval   5;\n        sets",
-              "        writeInterval   8;\n        sets");
+              "        writeInterval   0.5;\n        sets");
     ASSERT_TRUE(c.runs({"seepPotentialFoam", "blockParticles", "seepSphFoam"}));
     const double q = c.steadyValue("discharge");
     EXPECT_GT(q, 0.0);
@@ -208,19 +209,37 @@ TEST(SheetPile, CofferdamTutorial)
     const auto [fall, feFall] = headFallAcross(c, 0.1, -3.0, 4.0, 8.0);
     EXPECT_GT(fall, 0.9 * feFall);
     // the exit gradient beside the pile as the particles resolve it: the head along the pile's
-    // face (the `pileFace` set at y = -2.1, -2.3, ...) from 0.3 to 0.9 m below the floor against
-    // the reference's same difference, within a third (measured -15 %). Nearer the floor the SPH
-    // pressure does not fall to the drain's zero: 0.1 m below it the pressure head reads 0.22 m
-    // against 0.13 m, a boundary layer of the free-draining boundary a kernel deep (printed).
+    // face (the `pileFace` set at y = -2.1, -2.3, ...) from 0.3 to 0.9 m below the floor, its
+    // mean over the sets written at 4-8 s, against the reference's same difference, within a
+    // third (measured -20 %). One instant is not a measurement: over the 17 writes of 4-8 s
+    // every 0.25 s it scatters by 14 % (standard deviation 0.037-0.039 against a mean of 0.265,
+    // 2026-12-24), and the instant at 8 s alone read -16 % at delta 0.05 and -26 % at 0.1
+    // where the means were 0.2648 and 0.2681. Nearer the floor the SPH pressure does not fall to
+    // the drain's zero: 0.1 m below it the pressure head reads 0.17 m against 0.13 m, a boundary
+    // layer of the free-draining boundary a kernel deep (printed, at 8 s).
     const MeshSolution fe = readMeshSolutionFile(c.dir() / "postProcessing/seepPotentialFoam/head.vtu");
     const auto feHead = [&](double y) { return y + fe.pressureHeadAt({0.1, y}); };
+    double sphExit = 0.0;
+    int writes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(c.dir() / "postProcessing/lines"))
+    {
+        const double t = std::stod(entry.path().filename().string()); // the write's time (s)
+        if (t < 4.0 - 1e-6) continue;
+        const auto at = CaseRun::readTable(entry.path() / "pileFace_p_h.xy");
+        ASSERT_GE(at.size(), 5u) << "the pileFace set at " << t << " s";
+        sphExit += (at[4][2] - at[1][2]) / 0.6;
+        ++writes;
+    }
+    ASSERT_GE(writes, 8); // every 0.5 s from 4 to 8 s
+    sphExit /= writes;
     const auto face = CaseRun::readTable(c.dir() / "postProcessing/lines/8/pileFace_p_h.xy");
-    ASSERT_GE(face.size(), 5u);
-    const double sphExit = (face[4][2] - face[1][2]) / 0.6, feExit = (feHead(-2.9) - feHead(-2.3)) / 0.6;
+    ASSERT_FALSE(face.empty());
+    const double feExit = (feHead(-2.9) - feHead(-2.3)) / 0.6;
     EXPECT_NEAR(sphExit, feExit, feExit / 3);
     std::cout << "pumping rate " << pumped << " m2/s (seepPotentialFoam " << q << "), head fall across the pile "
               << fall << " m (" << feFall << "), exit gradient " << exit << ", safety against heave "
-              << c.steadyValue("heaveSafety.floor") << "; exit gradient 0.3-0.9 m below the floor beside the pile: SPH "
-              << sphExit << ", seepPotentialFoam " << feExit << "; pressure head 0.1 m below the floor: SPH "
-              << face[0][2] + 2.1 << " m, seepPotentialFoam " << feHead(-2.1) + 2.1 << " m\n";
+              << c.steadyValue("heaveSafety.floor")
+              << "; exit gradient 0.3-0.9 m below the floor beside the pile (mean of 4-8 s): SPH " << sphExit
+              << ", seepPotentialFoam " << feExit << "; pressure head 0.1 m below the floor: SPH " << face[0][2] + 2.1
+              << " m, seepPotentialFoam " << feHead(-2.1) + 2.1 << " m\n";
 }
