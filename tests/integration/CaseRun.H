@@ -8,12 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace seep::test {
@@ -116,6 +118,17 @@ public:
         std::stringstream s;
         s << in.rdbuf();
         return s.str();
+    }
+
+    // A function object's time directories under `dir` (postProcessing/<name>), by time: the
+    // time each directory's name reads and its path.
+    static std::vector<std::pair<double, fs::path>> writtenTimes(const fs::path& dir)
+    {
+        std::vector<std::pair<double, fs::path>> times;
+        for (const auto& e : fs::directory_iterator(dir))
+            times.emplace_back(std::stod(e.path().filename().string()), e.path());
+        std::sort(times.begin(), times.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        return times;
     }
 
     // Numeric rows of a whitespace-separated table, `#` lines skipped, `(`/`)` removed.

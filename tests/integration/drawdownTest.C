@@ -29,16 +29,12 @@ double waterVolume(const CaseRun& c, const std::string& time) // rest volume m/r
 double meanSurface(const CaseRun& c, double t, double x0, double x1, double* lowest = nullptr)
 {
     fs::path file;
-    double best = 1e30;
-    for (const auto& e : fs::directory_iterator(c.dir() / "postProcessing/freeSurface"))
-    {
-        const double te = std::stod(e.path().filename().string());
-        if (te >= t - 1e-9 && te < best)
+    for (const auto& [te, dir] : CaseRun::writtenTimes(c.dir() / "postProcessing/freeSurface"))
+        if (te >= t - 1e-9)
         {
-            best = te;
-            file = e.path() / "freeSurface.xy";
+            file = dir / "freeSurface.xy";
+            break;
         }
-    }
     double sum = 0.0, low = 1e30;
     int n = 0;
     for (const auto& row : CaseRun::readTable(file))

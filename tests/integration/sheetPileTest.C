@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -221,11 +220,10 @@ TEST(SheetPile, CofferdamTutorial)
     const auto feHead = [&](double y) { return y + fe.pressureHeadAt({0.1, y}); };
     double sphExit = 0.0;
     int writes = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(c.dir() / "postProcessing/lines"))
+    for (const auto& [t, dir] : CaseRun::writtenTimes(c.dir() / "postProcessing/lines"))
     {
-        const double t = std::stod(entry.path().filename().string()); // the write's time (s)
         if (t < 4.0 - 1e-6) continue;
-        const auto at = CaseRun::readTable(entry.path() / "pileFace_p_h.xy");
+        const auto at = CaseRun::readTable(dir / "pileFace_p_h.xy");
         ASSERT_GE(at.size(), 5u) << "the pileFace set at " << t << " s";
         sphExit += (at[4][2] - at[1][2]) / 0.6;
         ++writes;

@@ -148,9 +148,8 @@ TEST(DarcyDamFromADryStart, StopsOnlyWhenWithinTheToleranceOfItsSteadySurface)
     // the surfaces written by the function object, by time
     const auto surfaces = [](const CaseRun& c) {
         std::vector<std::pair<double, std::vector<std::vector<double>>>> s;
-        for (const auto& d : fs::directory_iterator(c.dir() / "postProcessing/surface"))
-            s.emplace_back(std::stod(d.path().filename().string()), CaseRun::readTable(d.path() / "freeSurface.xy"));
-        std::sort(s.begin(), s.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [t, dir] : CaseRun::writtenTimes(c.dir() / "postProcessing/surface"))
+            s.emplace_back(t, CaseRun::readTable(dir / "freeSurface.xy"));
         return s;
     };
     const auto late = surfaces(*settling);
