@@ -202,7 +202,7 @@ TEST(HydrostaticTank, SlopingSidesHoldWaterAsVerticalOnesDo)
 // equals the weight of the water, rho0 g H W = 19 620 N/m, within 3 %: the base's face reads 2-3 %
 // above rho0 g H (uplift +2.35 % measured on 2026-12-15, +1.28 % on 2026-12-24 with the water's
 // masses filling their cells, +0.65 % later that day with the kernel gradient over its lattice
-// moment), the tank's known pressure bias (README,
+// moment, +0.34 % with the density diffusion exact at rest), the tank's known pressure bias (README,
 // Known limitations), which this test does not judge (tankTest's first test does, with probes).
 TEST(HydrostaticTank, SetsAlongTheBaseAndAVertical)
 {

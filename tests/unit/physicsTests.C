@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <random>
 #include <set>
@@ -40,6 +41,18 @@ TEST(EquationOfState, TaitRoundTripAndSoundSpeed)
     EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, std::pow(1.0 + 7.0 * 98.1 / 1e4, 1.0 / 7.0) - 1.0,
                 1e-12);
     EXPECT_NEAR(eos.hydrostaticDensity(10.0, 9.81) / 1000.0 - 1.0, 0.009533, 1e-6);
+    // the enthalpy: de/drho = c^2 / rho, its inverse, and the continuation at rest 10 m down from
+    // the surface is the hydrostatic density (to first order in g H / c^2 the two agree: their
+    // difference is second order, 1e-4 here)
+    EXPECT_NEAR((eos.enthalpy(rho + e) - eos.enthalpy(rho - e)) / (2 * e), dpdrho / rho, 1e-6);
+    EXPECT_NEAR(eos.densityOfEnthalpy(eos.enthalpy(rho)), rho, 1e-9);
+    const double rho10 = eos.continuedDensity(1000.0, 98.1);
+    EXPECT_NEAR(rho10, eos.hydrostaticDensity(10.0, 9.81), 1e-4 * rho10);
+    EXPECT_EQ(eos.continuedDensity(rho, 0.0), rho);
+    // integrated in 1000 steps, dp = rho g dz
+    double p = 0.0;
+    for (int i = 0; i < 1000; ++i) p += eos.density(p + 0.5 * eos.density(p) * 98.1e-3) * 98.1e-3;
+    EXPECT_NEAR(eos.pressure(rho10), p, 1e-6 * p);
 }
 
 TEST(DragLaw, PaperNumbers)
@@ -483,9 +496,10 @@ TEST(Divergence, TermsAddUpToTheFusedRates)
 
 // Steady seepage sees no density diffusion (terms/DensityDiffusion.H): water on a disordered
 // lattice, every particle dragged at the same deceleration Lambda v = (5, 0) m/s^2, its density
-// the steady state's, grad rho = rho0 (g - Lambda v) / c0^2 (the pressure gradient that balances
-// gravity and the drag). Every pair's density difference is then the one subtracted, and the
-// diffusion is zero at every particle to round-off, at the block's edges (truncated kernels)
+// the steady state's, grad p = rho (g - Lambda v) (the pressure gradient that balances gravity
+// and the drag: the enthalpy linear, grad e = g - Lambda v, EquationOfState.H). Every pair's
+// density difference is then the one subtracted, to the third order in the pair's distance, and
+// the diffusion is zero at every particle to round-off, at the block's edges (truncated kernels)
 // too. With the hydrostatic part alone subtracted (the drag left out, as Fourtakas et al. 2019
 // write it) the edges diffuse the seepage's own gradient: where water enters soil that moves
 // mass out of every particle that crosses the face, by delta h g / (c0 K) of its density (the
@@ -497,14 +511,14 @@ TEST(DensityDiffusion, SteadySeepageSeesNone)
     sys.h = 0.075;
     sys.g = Vec<2>(0.0, -9.81);
     const auto& eos = sys.constants.eos; // c0 = 100 m/s
-    const Vec<2> drag(5.0, 0.0), gradRho = eos.rho0 / (eos.c0 * eos.c0) * (sys.g - drag);
+    const Vec<2> drag(5.0, 0.0);
     std::mt19937 random(11);
     std::uniform_real_distribution<double> jitter(-0.2 * sys.dp, 0.2 * sys.dp);
     for (int j = 0; j < 20; ++j)
         for (int i = 0; i < 40; ++i)
         {
             const Vec<2> x((i + 0.5) * sys.dp + jitter(random), (j + 0.5) * sys.dp + jitter(random));
-            const double rho = eos.rho0 + gradRho.dot(x - Vec<2>(0.0, 1.0));
+            const double rho = eos.continuedDensity(eos.rho0, (sys.g - drag).dot(x - Vec<2>(0.0, 1.0)));
             sys.fluid.add(x, Vec<2>(0.1, 0.0), rho, eos.pressure(rho), rho * sys.dp * sys.dp, Kind::fluid,
                           sys.nextId++);
         }
@@ -531,6 +545,136 @@ TEST(DensityDiffusion, SteadySeepageSeesNone)
     // in order of magnitude, 0.05 100 0.5 kg/m^4 = 2.5 kg/(m^3 s)
     EXPECT_GT(hydrostaticOnly, 0.5);
     EXPECT_LT(seepage, 1e-6 * hydrostaticOnly) << seepage << " against " << hydrostaticOnly;
+}
+
+namespace {
+
+// Water at rest 1 m deep over x in (0, 1), exactly hydrostatic for the equation of state (its
+// enthalpy linear in depth), on a base and between side walls of dummies 3 rows thick.
+System<2> tankAtRest()
+{
+    System<2> sys;
+    sys.dp = 0.05;
+    sys.h = 0.075;
+    sys.g = Vec<2>(0.0, -9.81);
+    sys.constants.eos.c0 = 20.0; // compressible: the state far from linear in p
+    const auto& eos = sys.constants.eos;
+    for (int j = -3; (j + 0.5) * sys.dp < 1.0; ++j)
+        for (int i = -3; i < 23; ++i)
+        {
+            const Vec<2> x((i + 0.5) * sys.dp, (j + 0.5) * sys.dp);
+            const double rho = eos.continuedDensity(eos.rho0, 9.81 * (1.0 - x[1]));
+            const double mass = eos.rho0 * sys.dp * sys.dp;
+            const bool side = i < 0 || i >= 20;
+            if (side || j < 0)
+            {
+                sys.wall.x.push_back(x);
+                sys.wall.v.push_back(Vec<2>::Zero());
+                sys.wall.vNoSlip.push_back(Vec<2>::Zero());
+                sys.wall.rho.push_back(eos.rho0);
+                sys.wall.p.push_back(0.0);
+                sys.wall.mass.push_back(mass);
+                sys.wall.id.push_back(sys.nextId++);
+            }
+            else
+                sys.fluid.add(x, Vec<2>::Zero(), rho, eos.pressure(rho), mass, Kind::fluid, sys.nextId++);
+        }
+    sys.fluid.use({false, false});
+    sys.domainMin = Vec<2>(-1, -1);
+    sys.domainMax = Vec<2>(2, 2);
+    return sys;
+}
+
+} // namespace
+
+// The dummies continue the water they see to themselves exactly at rest (walls/WallPressure.H):
+// the enthalpy is linear in depth, where Adami's first-order pressure continuation is off by
+// p'' <dy^2> / 2 with p'' = rho g^2 / c^2 (for this tank's 0.5-1 m deep dummies at c0 = 20 m/s
+// about 1 Pa, 2.5e-3 kg/m3). Every dummy that sees water reads the density of water at rest at
+// its depth to round-off (1e-9 of rho0), above the water too (below rho0 there), and its
+// pressure, cut at zero.
+TEST(WallPressure, DummiesContinueWaterAtRestExactly)
+{
+    System<2> sys = tankAtRest();
+    const WendlandC6<2> kernel(sys.h);
+    sys.setUpCellLists(kernel.support());
+    sys.fluidCells.build(sys.fluid.x);
+    updateWallState(sys, kernel);
+    const auto& eos = sys.constants.eos;
+    int checked = 0;
+    double firstOrder = 0.0; // Adami's: the largest departure of the first-order continuation
+    for (std::size_t i = 0; i < sys.wall.size(); ++i)
+    {
+        const Vec<2> x = sys.wall.x[i];
+        bool sees = false;
+        double sumW = 0.0, sumP = 0.0;
+        for (std::size_t j = 0; j < sys.fluid.size(); ++j)
+        {
+            const Vec<2> r = x - sys.fluid.x[j];
+            if (r.norm() >= kernel.support()) continue;
+            sees = true;
+            const double W = kernel.W(r.norm());
+            sumW += W;
+            sumP += (sys.fluid.p[j] + sys.fluid.rho[j] * sys.g.dot(r)) * W;
+        }
+        if (!sees) continue;
+        const double exact = eos.continuedDensity(eos.rho0, 9.81 * (1.0 - x[1]));
+        EXPECT_NEAR(sys.wall.rho[i], exact, 1e-9 * eos.rho0) << "dummy at (" << x[0] << ", " << x[1] << ")";
+        const double p = std::max(0.0, eos.pressure(exact));
+        EXPECT_NEAR(sys.wall.p[i], p, 1e-6 * p + 1e-9);
+        firstOrder = std::max(firstOrder, std::abs(eos.density(sumP / sumW) - exact));
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+    EXPECT_GT(firstOrder, 1e-3); // what the first-order form would have read
+    std::cout << "the first-order continuation's largest density error " << firstOrder << " kg/m3\n";
+}
+
+// Water at rest sees no density diffusion anywhere (terms/DensityDiffusion.H): in the tank at
+// rest, compressible (c0 = 20 m/s), every particle's diffusion is zero to round-off
+// (1e-9 kg/m3/s), in the bottom rows, beside the walls and in the top row, where the walls and the
+// surface cut its kernel: each pair's enthalpy difference is the subtracted g . r exactly.
+// Fourtakas' linear form, rho_a - rho_b - rho0 g . r / c0^2, is not: over the same pairs it reads
+// up to 3.6 kg/m3/s where the kernel is cut, 0.2 in full kernels, where the excess of rho0/c0^2
+// over the actual gradient nearly sums away (measured on 2026-12-24).
+TEST(DensityDiffusion, WaterAtRestSeesNoneAtWallsOrSurface)
+{
+    System<2> sys = tankAtRest();
+    const WendlandC6<2> kernel(sys.h);
+    const SchemeSettings schemes; // Fourtakas, delta 0.05
+    const auto& eos = sys.constants.eos;
+    const auto forces =
+        FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, sys.h, eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
+    sys.setUpCellLists(kernel.support());
+    sys.fluidCells.build(sys.fluid.x);
+    updateWallState(sys, kernel);
+    const double deltaHC0 = schemes.delta * sys.h * eos.c0, c02 = eos.c0 * eos.c0;
+    double largest = 0.0, linear = 0.0, linearInside = 0.0;
+    for (std::size_t a = 0; a < sys.fluid.size(); ++a)
+    {
+        const Vec<2> xa = sys.fluid.x[a];
+        const double rate = forces.explain(sys, int(a)).find("density diffusion")->drhodt;
+        EXPECT_NEAR(rate, 0.0, 1e-9) << "particle at (" << xa[0] << ", " << xa[1] << ")";
+        largest = std::max(largest, std::abs(rate));
+        // the linear form over the same pairs
+        double sum = 0.0;
+        for (std::size_t b = 0; b < sys.fluid.size(); ++b)
+        {
+            const Vec<2> r = xa - sys.fluid.x[b];
+            if (b == a || r.squaredNorm() >= kernel.support() * kernel.support()) continue;
+            const double psi =
+                2.0 * (sys.fluid.rho[a] - sys.fluid.rho[b] - eos.rho0 * sys.g.dot(r) / c02) / r.squaredNorm();
+            sum += deltaHC0 * sys.fluid.mass[b] / sys.fluid.rho[b] * psi * r.dot(kernel.F(r.norm()) * r);
+        }
+        linear = std::max(linear, std::abs(sum));
+        const double s = kernel.support();
+        if (xa[1] > s && xa[1] < 1.0 - s && xa[0] > s && xa[0] < 1.0 - s)
+            linearInside = std::max(linearInside, std::abs(sum));
+    }
+    EXPECT_GT(linear, 0.1);
+    EXPECT_LT(linearInside, 0.1 * linear);
+    std::cout << "at rest: largest diffusion " << largest << " kg/m3/s; Fourtakas' linear form " << linear
+              << " (in full kernels " << linearInside << ")\n";
 }
 
 // A pair term is one type, here in this file, and the list of terms it joins: the pass adds

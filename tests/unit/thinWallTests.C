@@ -55,7 +55,9 @@ TEST(ThinWalls, SightIsCutAcrossTheLineOnly)
 namespace {
 
 // Water at rest in hydrostatic state on a base wall, x from x0 to `width`, up to `level` over
-// x < `split` and `levelRight` beyond; walls at x < x0 and x > width.
+// x < `split` and `levelRight` beyond; walls at x < x0 and x > width. Hydrostatic for the
+// equation of state: its enthalpy linear in depth (EquationOfState.H; p = rho0 g (level - y) is
+// not, by rho g^2 / c^2 in p'', 0.6 % of the depth's pressure at c0 = 20 m/s).
 System<2> tank(double width, double split, double level, double levelRight, double dp, double x0 = 0.0)
 {
     System<2> sys;
@@ -69,9 +71,9 @@ System<2> tank(double width, double split, double level, double levelRight, doub
         {
             const double x = (i + 0.5) * dp, y = (j + 0.5) * dp, top = x < split ? level : levelRight;
             if (y > top || x < x0) continue;
-            const double p = 1000.0 * 9.81 * (top - y);
-            sys.fluid.add(Vec<2>(x, y), Vec<2>::Zero(), sys.constants.eos.density(p), p, 1000.0 * dp * dp, Kind::fluid,
-                          id++);
+            const auto& eos = sys.constants.eos;
+            const double rho = eos.continuedDensity(eos.rho0, 9.81 * (top - y));
+            sys.fluid.add(Vec<2>(x, y), Vec<2>::Zero(), rho, eos.pressure(rho), 1000.0 * dp * dp, Kind::fluid, id++);
         }
     const auto wall = [&](double x, double y) {
         sys.wall.x.emplace_back(x, y);
@@ -101,11 +103,15 @@ System<2> tank(double width, double split, double level, double levelRight, doub
 // however different the level across. Tank 2 m wide split by a pile at x = 1 from the base to
 // above the water, levels 1 m and 0.5 m, in hydrostatic state: the rates of the water of either
 // side a kernel support or more below the surface equal those of the same water in a tank whose
-// side at x = 1 is an ordinary wall, to 0.2 % of g and 1e-3 kg/m3/s. The two differ where an
-// image carries its particle's own density and hydrostatically continued pressure and a dummy the
-// Shepard average of the water it sees: 0.11 % of g at most (the corner at the pile's foot, filled
-// with the images of the base), d rho/dt alike (measured on 2026-12-15). Near the surface they
-// differ more (0.6 m/s2 in the top row): a wall's dummies stand above the water, images do not.
+// side at x = 1 is an ordinary wall. An image carries its particle's state continued to it at
+// rest, a dummy the Shepard average of the water it sees continued alike, both exactly at rest
+// (walls/WallPressure.H), so the two agree to the rates' float storage: 1e-5 m/s2 and
+// 1e-5 kg/m3/s, a few units in the last place of rates up to 10 (measured on 2026-12-24: 4e-13 and
+// 0; with the pressure continued to first order and the tank's pressure rho0 g (level - y), they
+// differed by 0.11 % of g at the pile's foot and, the density diffusion summed over the walls, by
+// 0.15 kg/m3/s). Near the
+// surface they differ (0.6 m/s2 in the top row): a wall's dummies stand above the water, images
+// do not.
 TEST(ThinWalls, WaterBesideAPileSeesAWall)
 {
     const double dp = 0.1;
@@ -132,8 +138,8 @@ TEST(ThinWalls, WaterBesideAPileSeesAWall)
             ASSERT_LT(b, split.fluid.size());
             SCOPED_TRACE("particle at (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ")");
             const double dv = (split.fluid.dvdt[b] - walled.fluid.dvdt[a]).norm();
-            EXPECT_NEAR(dv, 0.0, 2e-3 * 9.81);
-            EXPECT_NEAR(split.fluid.drhodt[b], walled.fluid.drhodt[a], 1e-3);
+            EXPECT_NEAR(dv, 0.0, 1e-5);
+            EXPECT_NEAR(split.fluid.drhodt[b], walled.fluid.drhodt[a], 1e-5);
             largest = std::max(largest, dv);
             largestRho = std::max(largestRho, std::abs(double(split.fluid.drhodt[b] - walled.fluid.drhodt[a])));
             ++compared;

@@ -58,6 +58,8 @@ inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, c
         P.rhob = set.rho[b];
     }
     const double invRhob = 1.0 / P.rhob;
+    if constexpr (Set::bit == water) // b's enthalpy from its pressure, the equation of state's
+        P.eb = set.enthalpyFactor * (set.p[b] + set.B) * (Pore ? P.phib * invRhob : invRhob);
     P.Vb = P.mb * invRhob;
     P.pOverRho2b = set.p[b] * invRhob * invRhob;
     P.vab = va - set.v[b];
@@ -79,13 +81,17 @@ struct WaterNeighbours
     const Vec<D>* v;
     const double *phi, *h; // pore water only (null otherwise): water fraction, smoothing length
     const VecF<D>* drag;   // with soil only (null otherwise): FluidParticles::drag
+    // e = gamma / (gamma - 1) (p + B) / rho (EquationOfState::enthalpyOfPressure), its constants
+    const double enthalpyFactor, B;
 
     const ThinWalls<D>& thinWalls;
 
     explicit WaterNeighbours(const System<D>& sys)
         : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
           p(sys.fluid.p.data()), v(sys.fluid.v.data()), phi(sys.fluid.waterFraction.data()), h(sys.fluid.h.data()),
-          drag(sys.fluid.drag.empty() ? nullptr : sys.fluid.drag.data()), thinWalls(sys.thinWalls)
+          drag(sys.fluid.drag.empty() ? nullptr : sys.fluid.drag.data()),
+          enthalpyFactor(sys.constants.eos.gamma / (sys.constants.eos.gamma - 1.0)), B(sys.constants.eos.B()),
+          thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
     // whether a (within reach of a thin wall) sees b only through one
@@ -160,27 +166,33 @@ struct ThinWallNeighbours
         const auto& w = sys.fluid;
         const auto& walls = sys.wall;
         const bool pore = sys.poreWater();
+        const TaitEquationOfState& eos = sys.constants.eos;
         for (std::size_t k = 0; k < t.segments.size(); ++k)
         {
             if (!t.nearSegment(xa, k)) continue;
             const Vec<D> xm = t.mirror(xa, k); // images near xa are of particles near xm
-            // pore water: rho the partial density, phi the water fraction (the hydrostatic offset
-            // is of the water's own density, rho / phi)
-            const auto image = [&](const Vec<D>& xb, double mass, double rho, double p, const Vec<D>& v,
-                                   const Vec<D>& vViscous, double phi, double h) {
+            // rho the water's own density, continued hydrostatically to the image as a dummy's
+            // state is (walls/WallPressure.H: exactly at rest), its pressure the equation of
+            // state's (a dummy's image's cut at zero, as the dummy's); pore water: the image
+            // carries the partial density phi rho
+            const auto image = [&](const Vec<D>& xb, double mass, double rho, const Vec<D>& v, const Vec<D>& vViscous,
+                                   double phi, double h, bool dummy) {
                 const Vec<D> x = t.mirror(xb, k);
                 if ((xa - x).squaredNorm() >= support2 || !t.crosses(xa, x, k) || t.blocks(xa, xb)) return;
-                f(MirrorImage<D>{x, mass, rho, p + rho / phi * sys.g.dot(x - xb), t.reflect(v, k), -vViscous, phi, h});
+                const double rhoImage = eos.continuedDensity(rho, sys.g.dot(x - xb));
+                const double p = eos.pressure(rhoImage);
+                f(MirrorImage<D>{x, mass, phi * rhoImage, dummy ? std::max(0.0, p) : p, t.reflect(v, k), -vViscous, phi,
+                                 h});
             };
             sys.fluidCells.forEachCandidate(xm, [&](int b) {
                 const auto j = std::size_t(b);
                 if (pore)
                 {
                     const double phi = w.waterFraction[j];
-                    image(w.x[j], w.mass[j], phi * w.rho[j], w.p[j], w.v[j], w.v[j], phi, w.h[j]);
+                    image(w.x[j], w.mass[j], w.rho[j], w.v[j], w.v[j], phi, w.h[j], false);
                 }
                 else
-                    image(w.x[j], w.mass[j], w.rho[j], w.p[j], w.v[j], w.v[j], 1.0, 0.0);
+                    image(w.x[j], w.mass[j], w.rho[j], w.v[j], w.v[j], 1.0, 0.0, false);
             });
             sys.wallCells.forEachCandidate(xm, [&](int b) {
                 const auto j = std::size_t(b);
@@ -190,11 +202,10 @@ struct ThinWallNeighbours
                 if (pore)
                 {
                     const double phi = walls.waterFraction[j];
-                    image(walls.x[j], phi * walls.mass[j], phi * walls.rho[j], walls.p[j], walls.v[j], vViscous, phi,
-                          walls.h[j]);
+                    image(walls.x[j], phi * walls.mass[j], walls.rho[j], walls.v[j], vViscous, phi, walls.h[j], true);
                 }
                 else
-                    image(walls.x[j], walls.mass[j], walls.rho[j], walls.p[j], walls.v[j], vViscous, 1.0, 0.0);
+                    image(walls.x[j], walls.mass[j], walls.rho[j], walls.v[j], vViscous, 1.0, 0.0, true);
             });
         }
     }

@@ -33,8 +33,11 @@ struct Pair
     // mirrors), and qab = phi_a v_a - phi_b v_b the difference of their Darcy velocities
     double hRatio, phia, phib;
     Vec<D> qab;
-    // Water pairs only (not set for walls): the pair's mean drag deceleration along r,
+    // Water pairs only (not set for walls), for the density diffusion: a's and b's specific
+    // enthalpy e = c^2 / (gamma - 1) (EquationOfState.H: linear in position at rest; for pore
+    // water the water's own), and the pair's mean drag deceleration along r,
     // ((Lambda v)_a + (Lambda v)_b) / 2 . r (FluidParticles::drag; zero without soil)
+    double ea, eb;
     double dragDotR;
 };
 

@@ -1,9 +1,18 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Dummy-wall state from the surrounding fluid (Adami, Hu and Adams 2012, eq. 27 with a fixed wall):
-      p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,  rho_w = EOS^-1(p_w)
-    and the no-slip velocity the viscous term sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
-    Negative wall pressure is cut to zero so that a free surface does not stick to the wall.
+    Dummy-wall state from the surrounding fluid (Adami, Hu and Adams 2012, eq. 27 with a fixed
+    wall), each water particle's state continued hydrostatically to the dummy and Shepard-averaged.
+    Adami continue the pressure to first order, p_f + rho_f g.(x_w - x_f); that is exact only where
+    p is linear, and at rest it is not (p'' = rho g^2 / c^2): a dummy reads low by p'' <dy^2> / 2
+    (about 1 Pa 1 m deep at c0 = 20 m/s), and beside a thin wall, whose images carry their
+    particle's state continued exactly (rates/NeighbourSets.H), the water saw another wall than
+    beside a dummy wall. The specific enthalpy e = c^2 / (gamma - 1) is linear at rest
+    (EquationOfState.H), so it is what is continued:
+      e_w = sum_f (e(rho_f) + g.(x_w - x_f)) W_wf / sum_f W_wf,  rho_w = e^-1(e_w),  p_w = EOS(rho_w)
+    (the same as Adami's to first order in g dx / c^2), and the no-slip velocity the viscous term
+    sees: v_w' = 2 v_w - sum_f v_f W_wf / sum_f W_wf.
+    Negative wall pressure is cut to zero (and the density to rho0) so that a free surface does
+    not stick to the wall.
     A dummy sums only the water it sees: none through a thin wall (walls/ThinWalls.H).
     Pore water (soil/SoilCoupling.H): each water particle weighs with its own smoothing length,
     and the dummy takes the
@@ -28,12 +37,13 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
     const double support2 = kernel.support() * kernel.support();
     const auto& eos = sys.constants.eos;
     const Vec<D> g = sys.g;
+    const double e0 = eos.enthalpy(eos.rho0); // at p = 0
     const long n = long(w.size());
 
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        double sumW = 0.0, sumPW = 0.0, sumRhoRW = 0.0;
+        double sumW = 0.0, sumEW = 0.0;
         [[maybe_unused]] double sumPhiW = 0.0, sumHW = 0.0;
         Vec<D> sumVW = Vec<D>::Zero();
         const Vec<D> xi = w.x[i];
@@ -47,7 +57,6 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
                 if (r2 >= support2 * hRatio * hRatio) return;
                 if (!sees(std::size_t(i), j)) return;
                 W = kernel.W(std::sqrt(r2), kernel.invH / hRatio);
-                sumRhoRW += f.rho[j] * g.dot(r) * W;
                 sumPhiW += f.waterFraction[std::size_t(j)] * W;
                 sumHW += f.h[std::size_t(j)] * W;
             }
@@ -56,17 +65,16 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
                 if (r2 >= support2) return;
                 if (!sees(std::size_t(i), j)) return;
                 W = kernel.W(std::sqrt(r2));
-                sumRhoRW += f.rho[j] * g.dot(r) * W;
             }
             sumW += W;
-            sumPW += f.p[j] * W;
+            sumEW += (eos.enthalpy(f.rho[j]) + g.dot(r)) * W;
             sumVW += f.v[j] * W;
         });
         if (sumW > 0.0)
         {
-            const double pw = std::max(0.0, (sumPW + sumRhoRW) / sumW);
-            w.p[i] = pw;
-            w.rho[i] = eos.density(pw);
+            const double e = sumEW / sumW;
+            w.rho[i] = e > e0 ? eos.densityOfEnthalpy(e) : eos.rho0; // p > 0, else p = 0
+            w.p[i] = e > e0 ? eos.pressure(w.rho[i]) : 0.0;
             w.vNoSlip[i] = 2.0 * w.v[i] - sumVW / sumW;
             if constexpr (Pore)
             {
