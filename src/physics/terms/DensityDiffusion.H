@@ -23,7 +23,8 @@ Description
     density gradient at rho0, which at depth exceeds the actual one (5 % at 10 m), so water at
     rest was not quite at rest for the diffusion: where its kernel is cut (at a wall, at the
     surface) the excess is not summed away, and the tank held 60 s (dp 0.1 m, c0 = 40 m/s) read
-    +1.6 % at its base and rose 1.4 mm (docs/accuracy.md, "The diffusion made exact at rest"). With
+    +1.6 % at its base, its level up 1.4 mm (+0.5 % and 0.4 mm now: docs/accuracy.md, "The
+    diffusion made exact at rest"). With
     the enthalpy the subtraction is exact at rest for any depth and c0, and water's e costs an add
     and two multiplies a pair, from p and 1/rho, which the pair has (a coefficient at the pair's mean
     density, the other way to it, cost 4 % of a step).
