@@ -49,10 +49,24 @@ TEST(EquationOfState, TaitRoundTripAndSoundSpeed)
     const double rho10 = eos.continuedDensity(1000.0, 98.1);
     EXPECT_NEAR(rho10, eos.hydrostaticDensity(10.0, 9.81), 1e-4 * rho10);
     EXPECT_EQ(eos.continuedDensity(rho, 0.0), rho);
-    // integrated in 1000 steps, dp = rho g dz
-    double p = 0.0;
-    for (int i = 0; i < 1000; ++i) p += eos.density(p + 0.5 * eos.density(p) * 98.1e-3) * 98.1e-3;
-    EXPECT_NEAR(eos.pressure(rho10), p, 1e-6 * p);
+    // integrated in 1000 steps, dp = rho g dz; for gamma 7 and for the isothermal gamma 1 (the
+    // logarithmic enthalpy); the pair loop's form of e equals enthalpy(rho)
+    for (const double gamma : {7.0, 1.0})
+    {
+        SCOPED_TRACE("gamma " + std::to_string(gamma));
+        eos.gamma = gamma;
+        const double rhoDeep = eos.continuedDensity(1000.0, 98.1);
+        double p = 0.0;
+        for (int i = 0; i < 1000; ++i) p += eos.density(p + 0.5 * eos.density(p) * 98.1e-3) * 98.1e-3;
+        EXPECT_NEAR(eos.pressure(rhoDeep), p, 1e-6 * p);
+        EXPECT_NEAR(eos.enthalpy(1000.0), 0.0, 1e-12);
+        const auto e = eos.enthalpyOfState();
+        for (double r : {990.0, 1000.0, 1012.0})
+        {
+            EXPECT_NEAR(e(eos.pressure(r), r, 1.0 / r), eos.enthalpy(r), 1e-9 * eos.c0 * eos.c0);
+            EXPECT_NEAR(eos.densityOfEnthalpy(eos.enthalpy(r)), r, 1e-9 * r);
+        }
+    }
 }
 
 TEST(DragLaw, PaperNumbers)
@@ -551,13 +565,14 @@ namespace {
 
 // Water at rest 1 m deep over x in (0, 1), exactly hydrostatic for the equation of state (its
 // enthalpy linear in depth), on a base and between side walls of dummies 3 rows thick.
-System<2> tankAtRest()
+System<2> tankAtRest(double gamma = 7.0)
 {
     System<2> sys;
     sys.dp = 0.05;
     sys.h = 0.075;
     sys.g = Vec<2>(0.0, -9.81);
     sys.constants.eos.c0 = 20.0; // compressible: the state far from linear in p
+    sys.constants.eos.gamma = gamma;
     const auto& eos = sys.constants.eos;
     for (int j = -3; (j + 0.5) * sys.dp < 1.0; ++j)
         for (int i = -3; i < 23; ++i)
@@ -633,7 +648,8 @@ TEST(WallPressure, DummiesContinueWaterAtRestExactly)
 // Water at rest sees no density diffusion anywhere (terms/DensityDiffusion.H): in the tank at
 // rest, compressible (c0 = 20 m/s), every particle's diffusion is zero to round-off
 // (1e-9 kg/m3/s), in the bottom rows, beside the walls and in the top row, where the walls and the
-// surface cut its kernel: each pair's enthalpy difference is the subtracted g . r exactly.
+// surface cut its kernel: each pair's enthalpy difference is the subtracted g . r exactly; with
+// gamma 7 and with the isothermal gamma 1.
 // Fourtakas' linear form, rho_a - rho_b - rho0 g . r / c0^2, is not: over the same pairs it reads
 // up to 3.6 kg/m3/s where the kernel is cut, 0.2 in full kernels, where the excess of rho0/c0^2
 // over the actual gradient nearly sums away (measured on 2026-12-24).
@@ -675,6 +691,16 @@ TEST(DensityDiffusion, WaterAtRestSeesNoneAtWallsOrSurface)
     EXPECT_LT(linearInside, 0.1 * linear);
     std::cout << "at rest: largest diffusion " << largest << " kg/m3/s; Fourtakas' linear form " << linear
               << " (in full kernels " << linearInside << ")\n";
+    // the isothermal equation of state (gamma 1, accepted by constant/transportProperties): the
+    // same, its enthalpy logarithmic
+    System<2> iso = tankAtRest(1.0);
+    const auto isoForces =
+        FluidForces<2, WendlandC6<2>>::make(kernel, {schemes, iso.h, iso.constants.eos, 1e-3, Vec<3>(0.0, -9.81, 0.0)});
+    iso.setUpCellLists(kernel.support());
+    iso.fluidCells.build(iso.fluid.x);
+    updateWallState(iso, kernel);
+    for (std::size_t a = 0; a < iso.fluid.size(); ++a)
+        EXPECT_NEAR(isoForces.explain(iso, int(a)).find("density diffusion")->drhodt, 0.0, 1e-9) << "gamma 1";
 }
 
 // A pair term is one type, here in this file, and the list of terms it joins: the pass adds

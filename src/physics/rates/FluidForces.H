@@ -132,7 +132,8 @@ private:
         const double phia = Pore ? f.waterFraction[a] : 1.0;
         const double rhoa = Pore ? phia * f.rho[a] : f.rho[a], invRhoa = 1.0 / rhoa;
         const double pOverRho2a = f.p[a] * invRhoa * invRhoa;
-        const double ea = sys.constants.eos.enthalpyOfPressure(f.p[a], phia * invRhoa); // of the water's own density
+        const double ea =
+            std::get<WaterNeighbours<D>>(sets).enthalpy(f.p[a], f.rho[a], phia * invRhoa); // of the water's own density
         const Vec<D> xa = f.x[a], va = f.v[a];
         const Vec<D> dragA = f.drag.empty() ? Vec<D>::Zero() : Vec<D>(f.drag[a].template cast<double>());
         // the pair's smoothing length over the case's; false where b lies beyond the pair's support

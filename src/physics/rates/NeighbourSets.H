@@ -58,8 +58,8 @@ inline void setUpPair(Pair<D>& P, const Kernel& kernel, const Set& set, int b, c
         P.rhob = set.rho[b];
     }
     const double invRhob = 1.0 / P.rhob;
-    if constexpr (Set::bit == water) // b's enthalpy from its pressure, the equation of state's
-        P.eb = set.enthalpyFactor * (set.p[b] + set.B) * (Pore ? P.phib * invRhob : invRhob);
+    if constexpr (Set::bit == water) // b's enthalpy, of the water's own density
+        P.eb = set.enthalpy(set.p[b], set.rho[b], Pore ? P.phib * invRhob : invRhob);
     P.Vb = P.mb * invRhob;
     P.pOverRho2b = set.p[b] * invRhob * invRhob;
     P.vab = va - set.v[b];
@@ -81,16 +81,14 @@ struct WaterNeighbours
     const Vec<D>* v;
     const double *phi, *h; // pore water only (null otherwise): water fraction, smoothing length
     const VecF<D>* drag;   // with soil only (null otherwise): FluidParticles::drag
-    // e = gamma / (gamma - 1) (p + B) / rho (EquationOfState::enthalpyOfPressure), its constants
-    const double enthalpyFactor, B;
+    const TaitEquationOfState::EnthalpyOfState enthalpy;
 
     const ThinWalls<D>& thinWalls;
 
     explicit WaterNeighbours(const System<D>& sys)
         : cells(sys.fluidCells), x(sys.fluid.x.data()), mass(sys.fluid.mass.data()), rho(sys.fluid.rho.data()),
           p(sys.fluid.p.data()), v(sys.fluid.v.data()), phi(sys.fluid.waterFraction.data()), h(sys.fluid.h.data()),
-          drag(sys.fluid.drag.empty() ? nullptr : sys.fluid.drag.data()),
-          enthalpyFactor(sys.constants.eos.gamma / (sys.constants.eos.gamma - 1.0)), B(sys.constants.eos.B()),
+          drag(sys.fluid.drag.empty() ? nullptr : sys.fluid.drag.data()), enthalpy(sys.constants.eos.enthalpyOfState()),
           thinWalls(sys.thinWalls)
     {}
     const Vec<D>& viscousVelocity(int b) const { return v[b]; }
@@ -180,6 +178,7 @@ struct ThinWallNeighbours
                 const Vec<D> x = t.mirror(xb, k);
                 if ((xa - x).squaredNorm() >= support2 || !t.crosses(xa, x, k) || t.blocks(xa, xb)) return;
                 const double rhoImage = eos.continuedDensity(rho, sys.g.dot(x - xb));
+                if (!(rhoImage > 0.0)) return; // continued into a vacuum: no water there
                 const double p = eos.pressure(rhoImage);
                 f(MirrorImage<D>{x, mass, phi * rhoImage, dummy ? std::max(0.0, p) : p, t.reflect(v, k), -vViscous, phi,
                                  h});

@@ -25,9 +25,10 @@ Description
     surface) the excess is not summed away, and the tank held 60 s (dp 0.1 m, c0 = 40 m/s) read
     +1.6 % at its base, its level up 1.4 mm (+0.5 % and 0.4 mm now: docs/accuracy.md, "The
     diffusion made exact at rest"). With
-    the enthalpy the subtraction is exact at rest for any depth and c0, and water's e costs an add
-    and two multiplies a pair, from p and 1/rho, which the pair has (a coefficient at the pair's mean
-    density, the other way to it, cost 4 % of a step).
+    the enthalpy the subtraction is exact at rest for any depth and c0, and water's e costs a few
+    flops a pair, from p and 1/rho, which the pair has (EquationOfState::EnthalpyOfState; a
+    logarithm for the isothermal gamma = 1; a coefficient at the pair's mean density, the other
+    way to it, cost 4 % of a step).
 
     With the hydrostatic part alone subtracted (Fourtakas' form, the drag left out), the seepage's
     own density gradient is diffused wherever it changes: across a soil's face, where it jumps by

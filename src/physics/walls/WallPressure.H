@@ -37,7 +37,6 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
     const double support2 = kernel.support() * kernel.support();
     const auto& eos = sys.constants.eos;
     const Vec<D> g = sys.g;
-    const double e0 = eos.enthalpy(eos.rho0); // at p = 0
     const long n = long(w.size());
 
 #pragma omp parallel for schedule(static)
@@ -73,8 +72,8 @@ void updateDummies(WallParticles<D>& w, const System<D>& sys, const Kernel& kern
         if (sumW > 0.0)
         {
             const double e = sumEW / sumW;
-            w.rho[i] = e > e0 ? eos.densityOfEnthalpy(e) : eos.rho0; // p > 0, else p = 0
-            w.p[i] = e > e0 ? eos.pressure(w.rho[i]) : 0.0;
+            w.rho[i] = e > 0.0 ? eos.densityOfEnthalpy(e) : eos.rho0; // p > 0, else p = 0
+            w.p[i] = e > 0.0 ? eos.pressure(w.rho[i]) : 0.0;
             w.vNoSlip[i] = 2.0 * w.v[i] - sumVW / sumW;
             if constexpr (Pore)
             {
